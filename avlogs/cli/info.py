@@ -1,0 +1,152 @@
+"""``avlogs info PATH...``: what a flight log holds, like ``mcap info`` but for flights."""
+
+from __future__ import annotations
+
+import argparse
+import json
+from typing import Any
+
+from avlogs.io import schema as s
+from avlogs.io.poses import DEFAULT_POSE_TOLERANCE_NS, match_pose
+from avlogs.io.reader import Flight, open_flight
+
+
+def add_parser(sub: Any) -> None:
+    """Register the ``info`` verb."""
+    p = sub.add_parser(
+        "info",
+        help="describe flight logs (id, label, kind, counts, grid spec)",
+        description="Describe flight logs: id, label, kind, source, duration, frame count"
+        " and rate, pose coverage, topics with counts and types, grid spec.",
+        formatter_class=argparse.ArgumentDefaultsHelpFormatter,
+    )
+    p.add_argument("paths", nargs="+", metavar="PATH", help="flight logs (.mcap)")
+    p.add_argument("--json", action="store_true", help="print one JSON object per flight")
+    p.add_argument("--image-topic", default=s.TOPIC_IMAGE, help="camera frame topic")
+    p.add_argument("--pose-topic", default=s.TOPIC_POSE, help="camera pose topic")
+    p.add_argument(
+        "--pose-tolerance-ms",
+        type=float,
+        default=DEFAULT_POSE_TOLERANCE_NS / 1e6,
+        help="a frame counts as covered when a pose lies within this time",
+    )
+
+
+def describe(
+    flight: Flight, image_topic: str, pose_topic: str, pose_tolerance_ns: int
+) -> dict[str, Any]:
+    """Return the ``info`` record of a flight (a JSON-ready dict)."""
+    summ = flight.summary
+    meta = flight.meta
+    image = summ.topic(image_topic)
+    frames = image.count if image else 0
+    out: dict[str, Any] = {
+        "path": str(flight.path),
+        "flight_id": meta.flight_id if meta else None,
+        "label": meta.label if meta else None,
+        "kind": meta.kind.value if meta else None,
+        "source": meta.source.value if meta else None,
+        "instance": meta.instance if meta else None,
+        "split": meta.split.value if meta else None,
+        "size_bytes": summ.size_bytes,
+        "library": summ.library,
+        "start_ns": summ.start_ns,
+        "end_ns": summ.end_ns,
+        "duration_s": round(summ.duration_s, 6),
+        "frames": frames,
+        "frame_rate_hz": None,
+        "poses": 0,
+        "pose_coverage": None,
+        "chunks": summ.chunk_count,
+        "topics": [{"topic": t.topic, "type": t.msgtype, "count": t.count} for t in summ.topics],
+        "grid": None,
+        "camera": None,
+        "generator": None,
+    }
+    if meta is not None:
+        out["camera"] = json.loads(meta.camera.to_json())
+        out["generator"] = {
+            "name": meta.generator,
+            "version": meta.generator_version,
+            "seed": meta.seed,
+        }
+        if meta.grid is not None:
+            g = meta.grid
+            out["grid"] = json.loads(g.to_json()) | {"cells": g.cell_count, "shape": list(g.shape)}
+    if image is None or frames == 0:
+        return out
+    flight.require_topic(image_topic, s.TYPE_COMPRESSED_IMAGE, "--image-topic")
+    # Frame stamps come from the index-ordered raw messages; images are not decoded.
+    stamps = [
+        f.stamp_ns
+        for f in flight.iter_frames(image_topic=image_topic, pose_topic=None, decode=False)
+    ]
+    if len(stamps) > 1 and stamps[-1] > stamps[0]:
+        out["frame_rate_hz"] = round((len(stamps) - 1) / ((stamps[-1] - stamps[0]) / 1e9), 3)
+    if summ.topic(pose_topic) is not None:
+        track = flight.read_poses(pose_topic)
+        out["poses"] = len(track)
+        covered = sum(
+            1 for t in stamps if match_pose(track, t, "nearest", pose_tolerance_ns)[0] is not None
+        )
+        out["pose_coverage"] = round(covered / len(stamps), 6)
+    return out
+
+
+def _fmt_text(rec: dict[str, Any]) -> str:
+    lines = [f"{rec['path']}"]
+
+    def row(key: str, value: Any) -> None:
+        lines.append(f"  {key + ':':<15}{value}")
+
+    if rec["flight_id"] is None:
+        row("flight", "not an avlogs flight (no avlogs.flight metadata record)")
+    else:
+        row("flight", rec["flight_id"])
+        row("label", rec["label"])
+        row("kind", rec["kind"])
+        row("source", rec["source"])
+        if rec["instance"]:
+            row("instance", rec["instance"])
+        row("split", rec["split"])
+    row("duration", f"{rec['duration_s']:.3f} s")
+    rate = f" at {rec['frame_rate_hz']:.2f} Hz" if rec["frame_rate_hz"] else ""
+    row("frames", f"{rec['frames']}{rate}")
+    if rec["pose_coverage"] is not None:
+        row("poses", f"{rec['poses']} (coverage {100 * rec['pose_coverage']:.1f}% of frames)")
+    else:
+        row("poses", "none")
+    g = rec["grid"]
+    if g:
+        nx, ny = g["shape"]
+        row(
+            "grid",
+            f"{nx}x{ny} cells ({g['cells']}), spacing {g['spacing_m'] * 100:.2f} cm, standoff"
+            f" {g['standoff_m']:.3f} m, {g['frames_per_cell']} frame(s)/cell",
+        )
+    cam = rec["camera"]
+    if cam:
+        row(
+            "camera",
+            f"{cam['width_px']}x{cam['height_px']} fx {cam['fx_px']:.2f} fy {cam['fy_px']:.2f}"
+            f" cx {cam['cx_px']:.2f} cy {cam['cy_px']:.2f}",
+        )
+    gen = rec["generator"]
+    if gen and gen["name"]:
+        seed = f" seed {gen['seed']}" if gen["seed"] is not None else ""
+        row("generator", f"{gen['name']} {gen['version']}{seed}")
+    row("size", f"{rec['size_bytes'] / 1e6:.2f} MB in {rec['chunks']} chunks ({rec['library']})")
+    lines.append("  topics:")
+    width = max(len(t["topic"]) for t in rec["topics"]) if rec["topics"] else 0
+    for t in rec["topics"]:
+        lines.append(f"    {t['topic']:<{width}}  {t['count']:>7}  {t['type']}")
+    return "\n".join(lines)
+
+
+def run(args: argparse.Namespace) -> int:
+    """Describe each path; stop at the first bad one (its error names it)."""
+    tol_ns = int(args.pose_tolerance_ms * 1e6)
+    for path in args.paths:
+        rec = describe(open_flight(path), args.image_topic, args.pose_topic, tol_ns)
+        print(json.dumps(rec, sort_keys=True) if args.json else _fmt_text(rec))
+    return 0

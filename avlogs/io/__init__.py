@@ -1,0 +1,35 @@
+"""Flight-log I/O: the only code that opens logs.
+
+Writes flights as MCAP (ROS 2 profile, CDR messages, ``ros2msg`` schemas) atomically,
+and reads them back: summary and metadata by index, frames with matched poses, one
+frame by log time, reduced-scale JPEG decoding. Topic and metadata names are in
+:mod:`avlogs.io.schema`; the format is specified in ``docs/format.md``.
+"""
+
+from __future__ import annotations
+
+from avlogs.io import schema
+from avlogs.io.images import decode_image, encode_jpeg, encode_png
+from avlogs.io.poses import PoseTrack, match_pose
+from avlogs.io.reader import Flight, FlightSummary, Frame, TopicInfo, meta_from_record, open_flight
+from avlogs.io.rosbag2 import make_rosbag2_folder
+from avlogs.io.writer import FlightWriter, meta_to_record, partial_path
+
+__all__ = [
+    "Flight",
+    "FlightSummary",
+    "FlightWriter",
+    "Frame",
+    "PoseTrack",
+    "TopicInfo",
+    "decode_image",
+    "encode_jpeg",
+    "encode_png",
+    "make_rosbag2_folder",
+    "match_pose",
+    "meta_from_record",
+    "meta_to_record",
+    "open_flight",
+    "partial_path",
+    "schema",
+]

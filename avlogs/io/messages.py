@@ -1,0 +1,133 @@
+"""Build and parse the ROS 2 messages of a flight log (typestore objects, no I/O)."""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+
+from avlogs.io import schema as s
+from avlogs.io.codec import typestore
+from avlogs.types import CameraModel, Pose
+
+__all__ = [
+    "build_camera_info",
+    "build_compressed_image",
+    "build_pose_stamped",
+    "build_twist",
+    "build_vector3_stamped",
+    "camera_from_msg",
+    "ns_from_stamp",
+    "pose_from_msg",
+]
+
+_NS_PER_S = 1_000_000_000
+
+
+def _types() -> Any:
+    return typestore().types
+
+
+def _header(stamp_ns: int, frame_id: str) -> Any:
+    t = _types()
+    sec, nanosec = divmod(int(stamp_ns), _NS_PER_S)
+    return t["std_msgs/msg/Header"](
+        stamp=t["builtin_interfaces/msg/Time"](sec=sec, nanosec=nanosec), frame_id=frame_id
+    )
+
+
+def ns_from_stamp(stamp: Any) -> int:
+    """Return a ``builtin_interfaces/msg/Time`` as integer nanoseconds."""
+    return int(stamp.sec) * _NS_PER_S + int(stamp.nanosec)
+
+
+def build_compressed_image(
+    stamp_ns: int, data: bytes, fmt: str = s.IMAGE_FORMAT_JPEG, frame_id: str = s.FRAME_CAMERA
+) -> Any:
+    """Build a ``sensor_msgs/msg/CompressedImage`` holding encoded bytes."""
+    return _types()[s.TYPE_COMPRESSED_IMAGE](
+        header=_header(stamp_ns, frame_id),
+        format=fmt,
+        data=np.frombuffer(data, dtype=np.uint8),
+    )
+
+
+def build_pose_stamped(stamp_ns: int, pose: Pose, frame_id: str = s.FRAME_WORLD) -> Any:
+    """Build a ``geometry_msgs/msg/PoseStamped`` (camera pose in ``frame_id``)."""
+    t = _types()
+    x, y, z = pose.position_m
+    qx, qy, qz, qw = pose.orientation_xyzw
+    return t[s.TYPE_POSE_STAMPED](
+        header=_header(stamp_ns, frame_id),
+        pose=t["geometry_msgs/msg/Pose"](
+            position=t["geometry_msgs/msg/Point"](x=float(x), y=float(y), z=float(z)),
+            orientation=t["geometry_msgs/msg/Quaternion"](
+                x=float(qx), y=float(qy), z=float(qz), w=float(qw)
+            ),
+        ),
+    )
+
+
+def pose_from_msg(msg: Any) -> Pose:
+    """Return the :class:`Pose` of a ``PoseStamped`` (or a bare ``Pose``) message."""
+    p = msg.pose if hasattr(msg, "pose") else msg
+    return Pose(
+        position_m=(p.position.x, p.position.y, p.position.z),
+        orientation_xyzw=(p.orientation.x, p.orientation.y, p.orientation.z, p.orientation.w),
+    )
+
+
+def _vector3(x: float, y: float, z: float) -> Any:
+    return _types()["geometry_msgs/msg/Vector3"](x=float(x), y=float(y), z=float(z))
+
+
+def build_twist(
+    linear: tuple[float, float, float], angular: tuple[float, float, float] = (0.0, 0.0, 0.0)
+) -> Any:
+    """Build a ``geometry_msgs/msg/Twist`` (velocity command, body frame, m/s and rad/s)."""
+    return _types()[s.TYPE_TWIST](linear=_vector3(*linear), angular=_vector3(*angular))
+
+
+def build_vector3_stamped(
+    stamp_ns: int, vector: tuple[float, float, float], frame_id: str = s.FRAME_IMAGE
+) -> Any:
+    """Build a ``geometry_msgs/msg/Vector3Stamped`` (the step-command representation)."""
+    return _types()[s.TYPE_VECTOR3_STAMPED](
+        header=_header(stamp_ns, frame_id), vector=_vector3(*vector)
+    )
+
+
+def build_camera_info(stamp_ns: int, camera: CameraModel, frame_id: str = s.FRAME_CAMERA) -> Any:
+    """Build a ``sensor_msgs/msg/CameraInfo`` for a pinhole camera with no rectification."""
+    t = _types()
+    fx, fy, cx, cy = camera.fx_px, camera.fy_px, camera.cx_px, camera.cy_px
+    return t[s.TYPE_CAMERA_INFO](
+        header=_header(stamp_ns, frame_id),
+        height=camera.height_px,
+        width=camera.width_px,
+        distortion_model=camera.distortion_model,
+        d=np.asarray(camera.distortion, dtype=np.float64),
+        k=np.array([fx, 0, cx, 0, fy, cy, 0, 0, 1], dtype=np.float64),
+        r=np.array([1, 0, 0, 0, 1, 0, 0, 0, 1], dtype=np.float64),
+        p=np.array([fx, 0, cx, 0, 0, fy, cy, 0, 0, 0, 1, 0], dtype=np.float64),
+        binning_x=0,
+        binning_y=0,
+        roi=t["sensor_msgs/msg/RegionOfInterest"](
+            x_offset=0, y_offset=0, height=0, width=0, do_rectify=False
+        ),
+    )
+
+
+def camera_from_msg(msg: Any) -> CameraModel:
+    """Return the :class:`CameraModel` of a ``sensor_msgs/msg/CameraInfo`` message."""
+    k = [float(v) for v in msg.k]
+    return CameraModel(
+        width_px=int(msg.width),
+        height_px=int(msg.height),
+        fx_px=k[0],
+        fy_px=k[4],
+        cx_px=k[2],
+        cy_px=k[5],
+        distortion=tuple(float(v) for v in msg.d),
+        distortion_model=str(msg.distortion_model) or "plumb_bob",
+    )

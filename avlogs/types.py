@@ -1,0 +1,211 @@
+"""Values shared by every layer: labels, flight kinds, poses, camera model, grid spec.
+
+This module is the leaf of the import graph: it imports nothing from avlogs but
+:mod:`avlogs.errors`. Everything here is a frozen dataclass or an enum, with units in the
+field names (``_m`` metres, ``_px`` pixels, ``_ns`` integer nanoseconds).
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from dataclasses import asdict, dataclass, field
+from enum import StrEnum
+from typing import Any
+
+from avlogs.errors import ConfigError
+
+__all__ = [
+    "BEBOP2_CAMERA",
+    "DEFAULT_CLASSES",
+    "CameraModel",
+    "FlightKind",
+    "FlightMeta",
+    "FlightSource",
+    "GridSpec",
+    "Pose",
+    "Split",
+]
+
+#: The paper's five objects, in the order used for class indices by default.
+DEFAULT_CLASSES: tuple[str, ...] = ("pen", "box", "circle", "rectangle", "mug")
+
+
+class FlightKind(StrEnum):
+    """What a flight log records."""
+
+    GRID_SCAN = "grid-scan"
+    FREE_FLIGHT = "free-flight"
+    EPISODE = "episode"
+
+
+class FlightSource(StrEnum):
+    """Where a flight log came from."""
+
+    SIM = "sim"
+    BEBOP = "bebop"
+    IMPORT = "import"
+
+
+class Split(StrEnum):
+    """Dataset split of a flight (by object instance, never by frames of one flight)."""
+
+    TRAIN = "train"
+    VAL = "val"
+    TEST = "test"
+    NONE = "none"
+
+
+@dataclass(frozen=True, slots=True)
+class Pose:
+    """Camera pose in the world frame (object at the origin).
+
+    The camera frame follows the ROS optical convention: x right, y down, z forward.
+    ``orientation_xyzw`` is a unit quaternion rotating camera-frame vectors into the world.
+    """
+
+    position_m: tuple[float, float, float]
+    orientation_xyzw: tuple[float, float, float, float] = (0.0, 0.0, 0.0, 1.0)
+
+    def __post_init__(self) -> None:
+        if len(self.position_m) != 3 or len(self.orientation_xyzw) != 4:
+            raise ConfigError(
+                f"Pose needs 3 position and 4 quaternion values, got {self.position_m!r}, "
+                f"{self.orientation_xyzw!r}."
+            )
+        if not all(math.isfinite(v) for v in (*self.position_m, *self.orientation_xyzw)):
+            raise ConfigError(f"Pose values must be finite, got {self!r}.")
+
+
+@dataclass(frozen=True, slots=True)
+class CameraModel:
+    """Pinhole camera with plumb-bob distortion, as in ``sensor_msgs/msg/CameraInfo``."""
+
+    width_px: int
+    height_px: int
+    fx_px: float
+    fy_px: float
+    cx_px: float
+    cy_px: float
+    distortion: tuple[float, ...] = (0.0, 0.0, 0.0, 0.0, 0.0)
+    distortion_model: str = "plumb_bob"
+
+    def __post_init__(self) -> None:
+        if self.width_px <= 0 or self.height_px <= 0:
+            raise ConfigError(
+                f"Camera size must be positive, got {self.width_px}x{self.height_px}."
+            )
+        if self.fx_px <= 0 or self.fy_px <= 0:
+            raise ConfigError(f"Focal lengths must be positive, got {self.fx_px}, {self.fy_px}.")
+
+    def to_json(self) -> str:
+        """Serialise to a JSON object string (the metadata record's ``camera`` field)."""
+        return json.dumps(asdict(self), sort_keys=True)
+
+    @classmethod
+    def from_json(cls, text: str) -> CameraModel:
+        """Parse the JSON written by :meth:`to_json`."""
+        data = json.loads(text)
+        data["distortion"] = tuple(data.get("distortion", ()))
+        return cls(**data)
+
+
+#: Bebop 2 front camera as published by bebop_autonomy (``bebop2_camera_calib.yaml``).
+BEBOP2_CAMERA = CameraModel(
+    width_px=856,
+    height_px=480,
+    fx_px=537.292878,
+    fy_px=527.000348,
+    cx_px=427.331854,
+    cy_px=240.226888,
+    distortion=(0.004974, -0.00013, -0.001212, 0.002192, 0.0),
+)
+
+
+@dataclass(frozen=True, slots=True)
+class GridSpec:
+    """A lattice of camera positions in a plane parallel to the image plane.
+
+    Cell ``(ix, iy)``, with ``-half_x <= ix <= half_x`` and ``-half_y <= iy <= half_y``,
+    puts the camera at ``origin_m + ix * spacing_m * u_axis + iy * spacing_m * v_axis``:
+    ``u_axis`` is the world direction of image x (right), ``v_axis`` of image y (down),
+    and the centre cell ``(0, 0)`` looks straight at the object from ``standoff_m``.
+    With the paper's 10-pixel step, ``spacing_m = 10 * standoff_m / fx_px``.
+    """
+
+    origin_m: tuple[float, float, float]
+    u_axis: tuple[float, float, float]
+    v_axis: tuple[float, float, float]
+    spacing_m: float
+    half_x: int
+    half_y: int
+    standoff_m: float
+    frames_per_cell: int = 1
+
+    def __post_init__(self) -> None:
+        if not self.spacing_m > 0:
+            raise ConfigError(f"Grid spacing must be positive, got {self.spacing_m} m.")
+        if self.half_x < 0 or self.half_y < 0:
+            raise ConfigError(f"Grid half extents must be >= 0, got {self.half_x}, {self.half_y}.")
+        if not self.standoff_m > 0:
+            raise ConfigError(f"Grid standoff must be positive, got {self.standoff_m} m.")
+        if self.frames_per_cell < 1:
+            raise ConfigError(f"frames_per_cell must be >= 1, got {self.frames_per_cell}.")
+
+    @property
+    def shape(self) -> tuple[int, int]:
+        """Cells along (x, y)."""
+        return (2 * self.half_x + 1, 2 * self.half_y + 1)
+
+    @property
+    def cell_count(self) -> int:
+        """Number of lattice cells."""
+        nx, ny = self.shape
+        return nx * ny
+
+    def cell_position_m(self, ix: int, iy: int) -> tuple[float, float, float]:
+        """World position of the camera at cell ``(ix, iy)``."""
+        o, u, v, s = self.origin_m, self.u_axis, self.v_axis, self.spacing_m
+        return (
+            o[0] + s * (ix * u[0] + iy * v[0]),
+            o[1] + s * (ix * u[1] + iy * v[1]),
+            o[2] + s * (ix * u[2] + iy * v[2]),
+        )
+
+    def to_json(self) -> str:
+        """Serialise to a JSON object string (the metadata record's ``grid`` field)."""
+        return json.dumps(asdict(self), sort_keys=True)
+
+    @classmethod
+    def from_json(cls, text: str) -> GridSpec:
+        """Parse the JSON written by :meth:`to_json`."""
+        data: dict[str, Any] = json.loads(text)
+        for key in ("origin_m", "u_axis", "v_axis"):
+            data[key] = tuple(data[key])
+        return cls(**data)
+
+
+@dataclass(frozen=True, slots=True)
+class FlightMeta:
+    """What a flight log says about itself (its ``avlogs.flight`` metadata record)."""
+
+    flight_id: str
+    label: str
+    kind: FlightKind
+    source: FlightSource
+    camera: CameraModel = BEBOP2_CAMERA
+    instance: str = ""
+    split: Split = Split.NONE
+    grid: GridSpec | None = None
+    generator: str = ""
+    generator_version: str = ""
+    seed: int | None = None
+    extra: dict[str, str] = field(default_factory=dict)
+
+    def __post_init__(self) -> None:
+        if not self.flight_id or any(c in self.flight_id for c in "/\\\n"):
+            raise ConfigError(
+                f"flight_id must be a non-empty name without slashes, got {self.flight_id!r}."
+            )
+        if self.kind is FlightKind.GRID_SCAN and self.grid is None:
+            raise ConfigError(f"Grid-scan flight {self.flight_id!r} needs a grid spec.")
