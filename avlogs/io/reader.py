@@ -9,8 +9,9 @@ passed to worker processes. Chunk CRCs are checked by default.
 from __future__ import annotations
 
 import os
+import struct
 from collections.abc import Iterator, Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import IO, Any
 
@@ -22,10 +23,12 @@ from mcap.records import Channel, Message, Schema
 
 from avlogs.errors import LogError, LogFormatError, LogTruncatedError, TopicNotFoundError
 from avlogs.io import schema as s
+from avlogs.io.chunks import ChunkRef, RawMessage, can_fast_read, iter_chunk_messages
 from avlogs.io.codec import deserialize
 from avlogs.io.images import decode_image
 from avlogs.io.messages import ns_from_stamp
 from avlogs.io.poses import DEFAULT_POSE_TOLERANCE_NS, PoseMatch, PoseTrack, match_pose
+from avlogs.io.prefetch import prefetch
 from avlogs.types import (
     CameraModel,
     FlightKind,
@@ -46,6 +49,7 @@ class TopicInfo:
     topic: str
     msgtype: str
     count: int
+    channel_id: int = 0
 
 
 @dataclass(frozen=True, slots=True)
@@ -61,6 +65,7 @@ class FlightSummary:
     end_ns: int
     chunk_count: int
     metadata: dict[str, dict[str, str]] = field(default_factory=dict)
+    chunks: tuple[ChunkRef, ...] = ()
 
     @property
     def duration_s(self) -> float:
@@ -219,7 +224,8 @@ def open_flight(path: str | os.PathLike[str], *, validate_crcs: bool = True) -> 
     topics = []
     for cid, channel in sorted(summary.channels.items()):
         schema = summary.schemas.get(channel.schema_id)
-        topics.append(TopicInfo(channel.topic, schema.name if schema else "", counts.get(cid, 0)))
+        name = schema.name if schema else ""
+        topics.append(TopicInfo(channel.topic, name, counts.get(cid, 0), cid))
     stats = summary.statistics
     flight_summary = FlightSummary(
         path=p,
@@ -231,6 +237,17 @@ def open_flight(path: str | os.PathLike[str], *, validate_crcs: bool = True) -> 
         end_ns=stats.message_end_time if stats else 0,
         chunk_count=len(summary.chunk_indexes),
         metadata=metadata,
+        chunks=tuple(
+            ChunkRef(
+                offset=ci.chunk_start_offset,
+                length=ci.chunk_length,
+                start_ns=ci.message_start_time,
+                end_ns=ci.message_end_time,
+                compression=ci.compression,
+                channel_ids=frozenset(ci.message_index_offsets),
+            )
+            for ci in summary.chunk_indexes
+        ),
     )
     record = metadata.get(s.METADATA_NAME)
     meta = meta_from_record(record, p) if record is not None else None
@@ -293,6 +310,36 @@ class Flight:
         except _READ_ERRORS as err:
             raise _translate(err, self.path) from err
 
+    def iter_payloads(
+        self,
+        topics: Sequence[str],
+        start_ns: int | None = None,
+        end_ns: int | None = None,
+        checked: set[int] | None = None,
+    ) -> Iterator[tuple[str, RawMessage]]:
+        """Yield ``(message type, raw message)`` of ``topics`` in log-time order.
+
+        Takes the chunk fast path (:mod:`avlogs.io.chunks`) when the log allows it, else
+        the ``mcap`` reader; both give the same messages in the same order. ``checked``
+        carries the offsets of CRC-checked chunks between passes of one operation.
+        """
+        by_id = {t.channel_id: t.msgtype for t in self.summary.topics if t.topic in topics}
+        ids = frozenset(by_id)
+        if not can_fast_read(self.summary.chunks, ids):
+            for schema, channel, message in self.iter_raw(topics, start_ns, end_ns):
+                raw = RawMessage(channel.id, message.log_time, message.publish_time, message.data)
+                yield (schema.name if schema else by_id.get(channel.id, "")), raw
+            return
+        try:
+            for raw in iter_chunk_messages(
+                self.path, self.summary.chunks, ids, self.validate_crcs, start_ns, end_ns, checked
+            ):
+                yield by_id[raw.channel_id], raw
+        except LogError:
+            raise
+        except (*_READ_ERRORS, struct.error) as err:
+            raise _translate(err, self.path) from err
+
     def iter_messages(self, topics: Sequence[str] | None = None) -> Iterator[tuple[str, int, Any]]:
         """Yield ``(topic, log_time_ns, message object)`` for every message, decoded."""
         for schema, channel, message in self.iter_raw(topics):
@@ -311,7 +358,7 @@ class Flight:
                 f" ({type(err).__name__}: {err})."
             ) from err
 
-    def read_poses(self, topic: str = s.TOPIC_POSE) -> PoseTrack:
+    def read_poses(self, topic: str = s.TOPIC_POSE, checked: set[int] | None = None) -> PoseTrack:
         """Read every pose of ``topic`` (``PoseStamped``, or ``Odometry`` from imports).
 
         Raises:
@@ -323,7 +370,7 @@ class Flight:
             raise TopicNotFoundError(
                 f"Pose topic {topic!r} not in {self.path}; it has {have}. Pass --pose-topic."
             )
-        return self._read_track(topic, None, None)
+        return self._read_track(topic, None, None, checked)
 
     def iter_frames(
         self,
@@ -335,6 +382,7 @@ class Flight:
         grey: bool = False,
         pose_match: PoseMatch = "interpolate",
         pose_tolerance_ns: int = DEFAULT_POSE_TOLERANCE_NS,
+        prefetch_depth: int = 8,
     ) -> Iterator[Frame]:
         """Yield the camera frames in log-time order with their matched poses.
 
@@ -347,35 +395,39 @@ class Flight:
             grey: Decode to one channel.
             pose_match: ``"interpolate"`` or ``"nearest"`` (see :mod:`avlogs.io.poses`).
             pose_tolerance_ns: Largest time distance to a pose that is still used.
+            prefetch_depth: Frames read ahead by a background thread while the current
+                one decodes (0: no thread). Order and content are the same either way.
         """
         self.require_topic(image_topic, s.TYPE_COMPRESSED_IMAGE, "--image-topic")
+        checked: set[int] = set()  # chunks CRC-checked by the pose pass
         track = None
         if pose_topic is not None and self.summary.topic(pose_topic) is not None:
-            track = self.read_poses(pose_topic)
-        for index, (_, _, message) in enumerate(self.iter_raw([image_topic])):
-            yield self._frame(
-                index, message, track, decode, scale, grey, pose_match, pose_tolerance_ns
-            )
+            track = self.read_poses(pose_topic, checked)
+        frames = (
+            self._frame(index, message, track, pose_match, pose_tolerance_ns)
+            for index, (_, message) in enumerate(self.iter_payloads([image_topic], checked=checked))
+        )
+        if not decode:
+            yield from frames
+            return
+        for frame in prefetch(frames, prefetch_depth):
+            yield replace(frame, image=decode_image(frame.data, scale=scale, grey=grey))
 
     def _frame(
         self,
         index: int,
-        message: Message,
+        message: RawMessage,
         track: PoseTrack | None,
-        decode: bool,
-        scale: int,
-        grey: bool,
         pose_match: PoseMatch,
         pose_tolerance_ns: int,
     ) -> Frame:
+        """Build the frame of an image message, pose matched, image not yet decoded."""
         msg = self._decode(message.data, s.TYPE_COMPRESSED_IMAGE)
         stamp_ns = ns_from_stamp(msg.header.stamp)
-        data = msg.data.tobytes()
-        image = decode_image(msg.data, scale=scale, grey=grey) if decode else None
         pose, dt = (None, None)
         if track is not None:
             pose, dt = match_pose(track, stamp_ns, pose_match, pose_tolerance_ns)
-        return Frame(index, message.log_time, stamp_ns, data, image, pose, dt)
+        return Frame(index, message.log_time_ns, stamp_ns, msg.data.tobytes(), None, pose, dt)
 
     def frame_at(
         self,
@@ -398,13 +450,14 @@ class Flight:
             LogError: No frame has that log time.
         """
         self.require_topic(image_topic, s.TYPE_COMPRESSED_IMAGE, "--image-topic")
-        for _, _, message in self.iter_raw([image_topic], log_time_ns, log_time_ns + 1):
+        for _, message in self.iter_payloads([image_topic], log_time_ns, log_time_ns + 1):
             track = None
             if pose_topic is not None and self.summary.topic(pose_topic) is not None:
                 track = self._poses_near(pose_topic, log_time_ns, pose_tolerance_ns)
-            return self._frame(
-                -1, message, track, decode, scale, grey, pose_match, pose_tolerance_ns
-            )
+            frame = self._frame(-1, message, track, pose_match, pose_tolerance_ns)
+            if not decode:
+                return frame
+            return replace(frame, image=decode_image(frame.data, scale=scale, grey=grey))
         raise LogError(
             f"No frame on {image_topic!r} in {self.path} has log time {log_time_ns} ns; the"
             f" log spans {self.summary.start_ns}..{self.summary.end_ns} ns."
@@ -414,12 +467,18 @@ class Flight:
         # Poses logged around t; their header stamps are then matched as usual.
         return self._read_track(topic, t_ns - 2 * tol_ns, t_ns + 2 * tol_ns + 1)
 
-    def _read_track(self, topic: str, start_ns: int | None, end_ns: int | None) -> PoseTrack:
+    def _read_track(
+        self,
+        topic: str,
+        start_ns: int | None,
+        end_ns: int | None,
+        checked: set[int] | None = None,
+    ) -> PoseTrack:
         stamps: list[int] = []
         positions: list[tuple[float, float, float]] = []
         quats: list[tuple[float, float, float, float]] = []
-        for schema, _, message in self.iter_raw([topic], start_ns, end_ns):
-            msg = self._decode(message.data, schema.name if schema else s.TYPE_POSE_STAMPED)
+        for typename, message in self.iter_payloads([topic], start_ns, end_ns, checked):
+            msg = self._decode(message.data, typename or s.TYPE_POSE_STAMPED)
             # PoseStamped has .pose.position; nav_msgs/Odometry has .pose.pose.position.
             p = msg.pose.pose if hasattr(msg.pose, "pose") else msg.pose
             stamps.append(ns_from_stamp(msg.header.stamp))

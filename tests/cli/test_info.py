@@ -1,0 +1,71 @@
+"""``avlogs info`` and the top-level CLI."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+
+from avlogs.cli.main import main
+
+
+def test_help_lists_verbs(capsys):
+    assert main([]) == 0
+    out = capsys.readouterr().out
+    for verb in ("info", "demo"):
+        assert verb in out
+
+
+def test_python_m_avlogs_help():
+    res = subprocess.run(
+        [sys.executable, "-m", "avlogs", "--help"], capture_output=True, text=True, check=True
+    )
+    assert "info" in res.stdout
+
+
+def test_unknown_verb_is_one_error_line(capsys):
+    import pytest
+
+    with pytest.raises(SystemExit) as exc:
+        main(["fly"])
+    assert exc.value.code == 2
+    err = capsys.readouterr().err
+    assert err.startswith("error: ") and "invalid choice: 'fly'" in err
+
+
+def test_info_text(make_flight, capsys):
+    wf = make_flight(n=8)
+    assert main(["info", str(wf.path)]) == 0
+    out = capsys.readouterr().out
+    assert "flight:        grid-01" in out
+    assert "label:         mug" in out
+    assert "kind:          grid-scan" in out
+    assert "frames:        8 at 10.00 Hz" in out
+    assert "poses:         8 (coverage 100.0% of frames)" in out
+    assert "grid:          5x3 cells (15), spacing 1.86 cm, standoff 1.000 m" in out
+    assert "/camera/image/compressed        8  sensor_msgs/msg/CompressedImage" in out
+
+
+def test_info_json_several_paths(make_flight, capsys):
+    a = make_flight("a.mcap", n=3)
+    b = make_flight("b.mcap", n=5, commands=False)
+    assert main(["info", "--json", str(a.path), str(b.path)]) == 0
+    recs = [json.loads(line) for line in capsys.readouterr().out.splitlines()]
+    assert [r["frames"] for r in recs] == [3, 5]
+    assert recs[0]["grid"]["shape"] == [5, 3] and recs[0]["grid"]["cells"] == 15
+    assert recs[1]["pose_coverage"] == 1.0
+    assert {t["topic"] for t in recs[1]["topics"]} == {
+        "/camera/camera_info",
+        "/camera/image/compressed",
+        "/camera/pose",
+    }
+    assert recs[0]["generator"] == {"name": "test", "version": "0", "seed": 7}
+
+
+def test_info_partial_pose_coverage(make_flight, capsys):
+    from ..conftest import DT_NS, T0_NS
+
+    wf = make_flight(n=10, pose_stamps_ns=[T0_NS + i * DT_NS for i in range(4)])
+    assert main(["info", "--json", str(wf.path), "--pose-tolerance-ms", "10"]) == 0
+    rec = json.loads(capsys.readouterr().out)
+    assert rec["poses"] == 4 and rec["pose_coverage"] == 0.4

@@ -1,0 +1,107 @@
+"""The import graph points down only: cli → report/viz → eval → replay →
+models/perception/sim → io → types/errors (HOUSE_STYLE.md, Layout)."""
+
+from __future__ import annotations
+
+import ast
+from pathlib import Path
+
+import pytest
+
+PACKAGE = Path(__file__).resolve().parents[1] / "avlogs"
+
+#: Rank of each top-level part of the package; a module may import only lower ranks,
+#: or its own part. Parts of equal rank stay independent of each other.
+RANKS = {
+    "errors": 0,
+    "_version": 0,
+    "types": 1,
+    "io": 2,
+    "perception": 3,
+    "models": 3,
+    "sim": 3,
+    "replay": 4,
+    "eval": 5,
+    "report": 6,
+    "viz": 6,
+    "cli": 7,
+    "__main__": 8,
+}
+
+
+def _part(module: str) -> str | None:
+    bits = module.split(".")
+    if bits[0] != "avlogs":
+        return None
+    return bits[1] if len(bits) > 1 else ""
+
+
+def _imports(path: Path, module: str, is_package: bool) -> list[str]:
+    tree = ast.parse(path.read_text(), filename=str(path))
+    out = []
+    for node in ast.walk(tree):
+        if isinstance(node, ast.Import):
+            out.extend(a.name for a in node.names)
+        elif isinstance(node, ast.ImportFrom):
+            if node.level:  # relative: resolve against this module's package
+                bits = module.split(".")
+                drop = node.level - 1 if is_package else node.level
+                base = bits[: len(bits) - drop]
+                out.append(".".join([*base, node.module] if node.module else base))
+            elif node.module:
+                out.append(node.module)
+    return out
+
+
+def upward_imports(package: Path) -> list[str]:
+    """Return ``'a.b imports c.d'`` for every import that breaks the layer order."""
+    bad = []
+    for path in sorted(package.rglob("*.py")):
+        rel = path.relative_to(package.parent).with_suffix("")
+        parts = list(rel.parts)
+        is_package = parts[-1] == "__init__"
+        if is_package:
+            parts = parts[:-1]
+        module = ".".join(parts)
+        src = _part(module)
+        if not src:  # the package root may re-export anything
+            continue
+        if src not in RANKS:
+            bad.append(f"{module} is in part {src!r}, which has no rank in the layer table")
+            continue
+        for target in _imports(path, module, is_package):
+            dst = _part(target)
+            if dst is None or dst == src:
+                continue
+            if dst == "" or dst not in RANKS or RANKS[dst] >= RANKS[src]:
+                bad.append(f"{module} imports {target}")
+    return bad
+
+
+def test_package_imports_point_down():
+    assert upward_imports(PACKAGE) == []
+
+
+def test_checker_catches_an_upward_import(tmp_path: Path):
+    pkg = tmp_path / "avlogs"
+    (pkg / "io").mkdir(parents=True)
+    (pkg / "replay").mkdir()
+    (pkg / "__init__.py").write_text("")
+    (pkg / "io" / "__init__.py").write_text("from avlogs.replay import x\n")
+    (pkg / "replay" / "__init__.py").write_text("from avlogs.io import y\nfrom . import z\n")
+    (pkg / "io" / "rel.py").write_text("from ..replay import w\n")
+    assert upward_imports(pkg) == [
+        "avlogs.io imports avlogs.replay",
+        "avlogs.io.rel imports avlogs.replay",
+    ]
+
+
+@pytest.mark.parametrize(
+    "pair", [("perception", "models"), ("models", "perception"), ("sim", "models")]
+)
+def test_siblings_stay_independent(tmp_path: Path, pair: tuple[str, str]):
+    src, dst = pair
+    pkg = tmp_path / "avlogs"
+    (pkg / src).mkdir(parents=True)
+    (pkg / src / "__init__.py").write_text(f"import avlogs.{dst}\n")
+    assert upward_imports(pkg) == [f"avlogs.{src} imports avlogs.{dst}"]
