@@ -20,11 +20,11 @@ import numpy as np
 from rosbags.highlevel import AnyReader
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from _harness import Row, interleave, paired_ratio, print_table, spread, write_result  # noqa: E402
+from _harness import Row, interleave, paired_ratio, print_table, spread, write_result
 
-from avlogs.io import FlightWriter, encode_jpeg, make_rosbag2_folder, open_flight  # noqa: E402
-from avlogs.io.schema import TOPIC_IMAGE  # noqa: E402
-from avlogs.types import FlightKind, FlightMeta, FlightSource, Pose  # noqa: E402
+from avlogs.io import FlightWriter, encode_jpeg, make_rosbag2_folder, open_flight
+from avlogs.io.schema import TOPIC_IMAGE
+from avlogs.types import FlightKind, FlightMeta, FlightSource, Pose
 
 
 def make_frames(n: int, seed: int = 0) -> list[bytes]:
