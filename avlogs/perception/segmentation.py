@@ -1,0 +1,281 @@
+"""Background removal: keep the object, zero the floor and clutter.
+
+The paper segmented its frames "using OpenCV built-in functions" before the CNN and the
+saliency map. Two OpenCV methods are offered, both run at a reduced working scale and
+upsample the mask: ``"hsv"`` (saturation/value/hue thresholds, then morphology, then the
+connected component chosen by a centre prior, holes filled; a few ms at 856x480) and
+``"grabcut"`` (GrabCut initialised from a centred rectangle; tens of ms). ``"none"``
+passes the image through with an all-true mask.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any, Literal
+
+import cv2
+import numpy as np
+from numpy.typing import NDArray
+
+from avlogs.errors import PerceptionError
+from avlogs.perception._image import check_bgr, check_mask
+
+__all__ = [
+    "ComponentRule",
+    "Segmentation",
+    "SegmentationConfig",
+    "SegmentationMethod",
+    "iou",
+    "segment",
+]
+
+#: Background-removal algorithms.
+SegmentationMethod = Literal["none", "hsv", "grabcut"]
+#: Which connected components of the foreground to keep: all of them, the largest, or
+#: the one with the best area x centre-prior score (objects are near the image centre).
+ComponentRule = Literal["all", "largest", "center"]
+
+
+@dataclass(frozen=True, slots=True)
+class SegmentationConfig:
+    """How to separate the object from the background.
+
+    Attributes:
+        method: ``"none"`` (pass-through), ``"hsv"`` or ``"grabcut"``.
+        work_scale: Scale factor the mask is computed at (0 < s <= 1); 0.25 turns 856x480
+            into 214x120.
+        s_min: ``"hsv"``: minimum saturation (0-255) of a foreground pixel.
+        v_min: ``"hsv"``: minimum value/brightness (0-255) of a foreground pixel.
+        v_max: ``"hsv"``: maximum value (0-255); lower it to drop specular highlights.
+        hue_ranges: ``"hsv"``: OpenCV hue intervals (0-180, inclusive) a foreground pixel
+            must fall in; empty means any hue. ``((0, 10), (170, 180))`` is red, as in the
+            authors' code.
+        kernel_px: Side of the elliptic opening/closing kernel at the working scale, in
+            pixels; 0 or 1 disables morphology.
+        keep: Which connected components to keep (see :data:`ComponentRule`).
+        center_sigma: Width of the Gaussian centre prior used by ``keep="center"``, as a
+            fraction of the image diagonal.
+        fill_holes: Fill holes inside kept components (a mug's dark inside, a logo).
+        min_area_frac: Components smaller than this fraction of the image are dropped.
+        rect_frac: ``"grabcut"``: width/height fraction of the centred initial rectangle.
+        iterations: ``"grabcut"``: number of GrabCut iterations.
+    """
+
+    method: SegmentationMethod = "hsv"
+    work_scale: float = 0.25
+    s_min: int = 60
+    v_min: int = 40
+    v_max: int = 255
+    hue_ranges: tuple[tuple[int, int], ...] = ()
+    kernel_px: int = 5
+    keep: ComponentRule = "center"
+    center_sigma: float = 0.25
+    fill_holes: bool = True
+    min_area_frac: float = 0.001
+    rect_frac: float = 0.8
+    iterations: int = 2
+
+    def __post_init__(self) -> None:
+        if self.method not in ("none", "hsv", "grabcut"):
+            raise PerceptionError(
+                f"Unknown segmentation method {self.method!r}; expected 'none', 'hsv' or 'grabcut'."
+            )
+        if self.keep not in ("all", "largest", "center"):
+            raise PerceptionError(
+                f"Unknown component rule keep={self.keep!r}; expected 'all', 'largest' or 'center'."
+            )
+        if not 0.0 < self.work_scale <= 1.0:
+            raise PerceptionError(
+                f"SegmentationConfig.work_scale must be in (0, 1], got {self.work_scale!r}."
+            )
+        for name in ("s_min", "v_min", "v_max"):
+            value = getattr(self, name)
+            if not isinstance(value, int) or not 0 <= value <= 255:
+                raise PerceptionError(
+                    f"SegmentationConfig.{name} must be an int in [0, 255], got {value!r}."
+                )
+        if self.v_min > self.v_max:
+            raise PerceptionError(
+                f"SegmentationConfig.v_min ({self.v_min}) must not exceed v_max ({self.v_max})."
+            )
+        object.__setattr__(self, "hue_ranges", tuple((int(a), int(b)) for a, b in self.hue_ranges))
+        for low, high in self.hue_ranges:
+            if not 0 <= low <= high <= 180:
+                raise PerceptionError(
+                    f"SegmentationConfig.hue_ranges entries must satisfy 0 <= low <= high "
+                    f"<= 180 (OpenCV hue), got {(low, high)!r}."
+                )
+        if self.kernel_px < 0:
+            raise PerceptionError(
+                f"SegmentationConfig.kernel_px must be >= 0, got {self.kernel_px!r}."
+            )
+        if self.center_sigma <= 0.0:
+            raise PerceptionError(
+                f"SegmentationConfig.center_sigma must be > 0, got {self.center_sigma!r}."
+            )
+        if not 0.0 <= self.min_area_frac < 1.0:
+            raise PerceptionError(
+                f"SegmentationConfig.min_area_frac must be in [0, 1), got {self.min_area_frac!r}."
+            )
+        if not 0.0 < self.rect_frac <= 1.0:
+            raise PerceptionError(
+                f"SegmentationConfig.rect_frac must be in (0, 1], got {self.rect_frac!r}."
+            )
+        if self.iterations < 1:
+            raise PerceptionError(
+                f"SegmentationConfig.iterations must be >= 1, got {self.iterations!r}."
+            )
+
+
+@dataclass(frozen=True, slots=True, eq=False)
+class Segmentation:
+    """The result of :func:`segment` (read-only arrays).
+
+    Attributes:
+        mask: bool array (H, W), true on the object.
+        image: uint8 array (H, W, 3), the input BGR image with the background zeroed.
+    """
+
+    mask: NDArray[np.bool_]
+    image: NDArray[np.uint8]
+
+
+def _u8(array: object) -> NDArray[np.uint8]:
+    return np.asarray(array, dtype=np.uint8)
+
+
+def _foreground_hsv(small: NDArray[np.uint8], cfg: SegmentationConfig) -> NDArray[np.uint8]:
+    hsv = cv2.cvtColor(small, cv2.COLOR_BGR2HSV)
+    mask = _u8(cv2.inRange(hsv, (0, cfg.s_min, cfg.v_min), (180, 255, cfg.v_max)))
+    if cfg.hue_ranges:
+        hue = np.zeros_like(mask)
+        for low, high in cfg.hue_ranges:
+            hue |= _u8(cv2.inRange(hsv[:, :, 0], low, high))
+        mask &= hue
+    return mask
+
+
+def _foreground_grabcut(small: NDArray[np.uint8], cfg: SegmentationConfig) -> NDArray[np.uint8]:
+    h, w = small.shape[:2]
+    rw, rh = max(1, round(w * cfg.rect_frac)), max(1, round(h * cfg.rect_frac))
+    if rw >= w - 1 or rh >= h - 1:
+        # GrabCut needs some background outside the rectangle to learn from.
+        rw, rh = max(1, w - 2), max(1, h - 2)
+    if w < 3 or h < 3:
+        return np.full((h, w), 255, np.uint8)
+    rect = ((w - rw) // 2, (h - rh) // 2, rw, rh)
+    labels = np.zeros((h, w), np.uint8)
+    bgd = np.zeros((1, 65), np.float64)
+    fgd = np.zeros((1, 65), np.float64)
+    # GrabCut seeds its GMMs with k-means; fix OpenCV's RNG so the mask is deterministic.
+    cv2.setRNGSeed(0)
+    try:
+        cv2.grabCut(small, labels, rect, bgd, fgd, cfg.iterations, cv2.GC_INIT_WITH_RECT)
+    except cv2.error:
+        # A uniform image has no colours to model: everything is background.
+        return np.zeros((h, w), np.uint8)
+    fg = (labels == cv2.GC_FGD) | (labels == cv2.GC_PR_FGD)
+    return np.where(fg, 255, 0).astype(np.uint8)
+
+
+def _select_components(mask: NDArray[np.uint8], cfg: SegmentationConfig) -> NDArray[np.uint8]:
+    h, w = mask.shape
+    count, labels, stats, centroids = cv2.connectedComponentsWithStats(mask, connectivity=8)
+    if count <= 1:
+        return mask
+    areas = stats[1:, cv2.CC_STAT_AREA].astype(np.float64)
+    ok = areas >= cfg.min_area_frac * h * w
+    if not ok.any():
+        return np.zeros_like(mask)
+    if cfg.keep == "all":
+        keep = np.flatnonzero(ok) + 1
+    else:
+        if cfg.keep == "largest":
+            score = areas
+        else:
+            sigma = cfg.center_sigma * float(np.hypot(h, w))
+            d2 = (centroids[1:, 0] - (w - 1) / 2) ** 2 + (centroids[1:, 1] - (h - 1) / 2) ** 2
+            score = areas * np.exp(-d2 / (2.0 * sigma * sigma))
+        score = np.where(ok, score, -1.0)
+        keep = np.array([int(np.argmax(score)) + 1])
+    lut = np.zeros(count, np.uint8)
+    lut[keep] = 255
+    return _u8(lut[labels])
+
+
+def _fill_holes(mask: NDArray[np.uint8]) -> NDArray[np.uint8]:
+    contours, _ = cv2.findContours(mask, cv2.RETR_EXTERNAL, cv2.CHAIN_APPROX_SIMPLE)
+    filled = np.zeros_like(mask)
+    cv2.drawContours(filled, contours, -1, 255, thickness=cv2.FILLED)
+    return filled
+
+
+def segment(image: NDArray[np.uint8], config: SegmentationConfig | None = None) -> Segmentation:
+    """Remove the background of a BGR frame.
+
+    Args:
+        image: uint8 BGR image of shape (H, W, 3), e.g. a 856x480 Bebop frame.
+        config: The method and its parameters; defaults to :class:`SegmentationConfig`.
+
+    Returns:
+        The object mask (H, W) and the image with the background zeroed (H, W, 3).
+
+    Raises:
+        PerceptionError: If ``image`` is not a non-empty uint8 (H, W, 3) array.
+    """
+    cfg = config if config is not None else SegmentationConfig()
+    check_bgr(image, "segment()")
+    h, w = image.shape[:2]
+    if cfg.method == "none":
+        mask_full = np.ones((h, w), bool)
+        out = image.copy()
+    else:
+        sw, sh = max(1, round(w * cfg.work_scale)), max(1, round(h * cfg.work_scale))
+        small = (
+            image
+            if (sw, sh) == (w, h)
+            else _u8(cv2.resize(image, (sw, sh), interpolation=cv2.INTER_AREA))
+        )
+        mask = (
+            _foreground_hsv(small, cfg) if cfg.method == "hsv" else _foreground_grabcut(small, cfg)
+        )
+        if cfg.kernel_px > 1:
+            kernel = cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (cfg.kernel_px, cfg.kernel_px))
+            mask = _u8(cv2.morphologyEx(mask, cv2.MORPH_OPEN, kernel))
+            mask = _u8(cv2.morphologyEx(mask, cv2.MORPH_CLOSE, kernel))
+        mask = _select_components(mask, cfg)
+        if cfg.fill_holes:
+            mask = _fill_holes(mask)
+        if (sw, sh) != (w, h):
+            mask = _u8(cv2.resize(mask, (w, h), interpolation=cv2.INTER_LINEAR))
+        mask_full = mask >= 128
+        out = image * mask_full[:, :, None]
+    mask_full.setflags(write=False)
+    out.setflags(write=False)
+    return Segmentation(mask=mask_full, image=out)
+
+
+def iou(mask: NDArray[Any], gt: NDArray[Any]) -> float:
+    """Intersection over union of a predicted and a ground-truth mask.
+
+    Args:
+        mask: Predicted mask (H, W), bool or integer (nonzero is foreground).
+        gt: Ground-truth mask (H, W), same shape.
+
+    Returns:
+        |mask ∧ gt| / |mask ∨ gt| in [0, 1]; 1.0 when both masks are empty (nothing to
+        find, nothing found).
+
+    Raises:
+        PerceptionError: If either mask is not 2-D bool/integer or the shapes differ.
+    """
+    a = check_mask(mask, "mask", "iou()")
+    b = check_mask(gt, "gt", "iou()")
+    if a.shape != b.shape:
+        raise PerceptionError(
+            f"iou(): mask shape {a.shape} differs from gt shape {b.shape}; expected equal (H, W)."
+        )
+    union = int(np.count_nonzero(a | b))
+    if union == 0:
+        return 1.0
+    return int(np.count_nonzero(a & b)) / union
