@@ -21,6 +21,8 @@ EXIT_ERROR: Final = 2
 VERBS: Final[dict[str, str]] = {
     "demo": "demo",
     "info": "info",
+    "simulate": "simulate",
+    "data": "data",
 }
 
 

@@ -10,6 +10,16 @@ from __future__ import annotations
 
 from avlogs.io import schema
 from avlogs.io.images import decode_image, encode_jpeg, encode_png
+from avlogs.io.manifest import (
+    Manifest,
+    ManifestEntry,
+    file_sha256,
+    load_manifest,
+    manifest_root,
+    resolve_entry_path,
+    save_manifest,
+    verify_manifest,
+)
 from avlogs.io.poses import PoseTrack, match_pose
 from avlogs.io.reader import Flight, FlightSummary, Frame, TopicInfo, meta_from_record, open_flight
 from avlogs.io.rosbag2 import make_rosbag2_folder
@@ -20,16 +30,24 @@ __all__ = [
     "FlightSummary",
     "FlightWriter",
     "Frame",
+    "Manifest",
+    "ManifestEntry",
     "PoseTrack",
     "TopicInfo",
     "decode_image",
     "encode_jpeg",
     "encode_png",
+    "file_sha256",
+    "load_manifest",
     "make_rosbag2_folder",
+    "manifest_root",
     "match_pose",
     "meta_from_record",
     "meta_to_record",
     "open_flight",
     "partial_path",
+    "resolve_entry_path",
+    "save_manifest",
     "schema",
+    "verify_manifest",
 ]

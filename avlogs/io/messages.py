@@ -13,7 +13,10 @@ from avlogs.types import CameraModel, Pose
 __all__ = [
     "build_camera_info",
     "build_compressed_image",
+    "build_point_stamped",
     "build_pose_stamped",
+    "build_probabilities",
+    "build_string",
     "build_twist",
     "build_vector3_stamped",
     "camera_from_msg",
@@ -131,3 +134,36 @@ def camera_from_msg(msg: Any) -> CameraModel:
         distortion=tuple(float(v) for v in msg.d),
         distortion_model=str(msg.distortion_model) or "plumb_bob",
     )
+
+
+def build_probabilities(values: Any, class_names: tuple[str, ...]) -> Any:
+    """Build a ``std_msgs/msg/Float32MultiArray`` of class probabilities.
+
+    The one dimension is labelled with the class names joined by ``,`` so a reader can
+    tell the columns apart without the episode's metadata.
+    """
+    t = _types()
+    dim = t["std_msgs/msg/MultiArrayDimension"](
+        label=",".join(class_names), size=len(class_names), stride=len(class_names)
+    )
+    layout = t["std_msgs/msg/MultiArrayLayout"](dim=[dim], data_offset=0)
+    return t[s.TYPE_FLOAT32_MULTI_ARRAY](
+        layout=layout, data=np.asarray(values, dtype=np.float32).reshape(-1)
+    )
+
+
+def build_point_stamped(
+    stamp_ns: int, point: tuple[float, float, float], frame_id: str = s.FRAME_IMAGE
+) -> Any:
+    """Build a ``geometry_msgs/msg/PointStamped`` (a salient region: x, y px, z strength)."""
+    t = _types()
+    x, y, z = point
+    return t[s.TYPE_POINT_STAMPED](
+        header=_header(stamp_ns, frame_id),
+        point=t["geometry_msgs/msg/Point"](x=float(x), y=float(y), z=float(z)),
+    )
+
+
+def build_string(text: str) -> Any:
+    """Build a ``std_msgs/msg/String``."""
+    return _types()[s.TYPE_STRING](data=text)

@@ -24,6 +24,11 @@ TOPIC_POSE: Final = "/camera/pose"
 TOPIC_CMD_VEL: Final = "/cmd_vel"
 TOPIC_STEP_CMD: Final = "/avlogs/step_cmd"
 TOPIC_GT_MASK: Final = "/camera/gt_mask/compressed"
+# Topics a replayed episode adds (perception outputs and the executed moves).
+TOPIC_STEP_EXEC: Final = "/avlogs/step_exec"
+TOPIC_PROBABILITIES: Final = "/avlogs/probabilities"
+TOPIC_SALIENT_REGION: Final = "/avlogs/salient_region"
+TOPIC_DECISION: Final = "/avlogs/decision"
 
 # Standard ROS 2 message types used for them.
 TYPE_COMPRESSED_IMAGE: Final = "sensor_msgs/msg/CompressedImage"
@@ -31,6 +36,9 @@ TYPE_CAMERA_INFO: Final = "sensor_msgs/msg/CameraInfo"
 TYPE_POSE_STAMPED: Final = "geometry_msgs/msg/PoseStamped"
 TYPE_TWIST: Final = "geometry_msgs/msg/Twist"
 TYPE_VECTOR3_STAMPED: Final = "geometry_msgs/msg/Vector3Stamped"
+TYPE_FLOAT32_MULTI_ARRAY: Final = "std_msgs/msg/Float32MultiArray"
+TYPE_POINT_STAMPED: Final = "geometry_msgs/msg/PointStamped"
+TYPE_STRING: Final = "std_msgs/msg/String"
 
 #: Topic → type of every topic the format defines.
 TOPIC_TYPES: Final[dict[str, str]] = {
@@ -40,6 +48,10 @@ TOPIC_TYPES: Final[dict[str, str]] = {
     TOPIC_CMD_VEL: TYPE_TWIST,
     TOPIC_STEP_CMD: TYPE_VECTOR3_STAMPED,
     TOPIC_GT_MASK: TYPE_COMPRESSED_IMAGE,
+    TOPIC_STEP_EXEC: TYPE_VECTOR3_STAMPED,
+    TOPIC_PROBABILITIES: TYPE_FLOAT32_MULTI_ARRAY,
+    TOPIC_SALIENT_REGION: TYPE_POINT_STAMPED,
+    TOPIC_DECISION: TYPE_STRING,
 }
 
 # Frame ids in message headers.

@@ -1,0 +1,113 @@
+"""``avlogs simulate``: render a dataset preset or regenerate a manifest's flights."""
+
+from __future__ import annotations
+
+import argparse
+from dataclasses import replace
+from pathlib import Path
+from typing import Any
+
+from avlogs.errors import ConfigError
+
+
+def add_parser(sub: Any) -> None:
+    """Register the ``simulate`` verb."""
+    p = sub.add_parser(
+        "simulate",
+        help="simulate flights (a preset, or exactly the flights of a manifest)",
+        description="Render simulated flights with MuJoCo. Either --preset (writes the flights"
+        " and DIR/manifest.yaml) or --manifest (regenerates exactly its flights, checking"
+        " sha256s). Reruns skip flights already present with the right sha256.",
+        formatter_class=argparse.ArgumentDefaultsHelpFormatter,
+    )
+    src = p.add_mutually_exclusive_group()
+    src.add_argument(
+        "--preset",
+        choices=["tiny", "demo", "paper"],
+        default=None,
+        help="dataset preset (default tiny when no --manifest)",
+    )
+    src.add_argument("--manifest", default=None, help="manifest YAML to regenerate")
+    p.add_argument("--seed", type=int, default=0, help="dataset seed (with --preset)")
+    p.add_argument(
+        "--out",
+        default=None,
+        help="output folder (default: runs/sim-PRESET, or the manifest's data root)",
+    )
+    p.add_argument("--workers", type=int, default=1, help="rendering processes")
+    p.add_argument(
+        "--only", nargs="*", default=None, metavar="ID", help="generate only these flight ids"
+    )
+    p.add_argument("--quiet", action="store_true", help="no progress bar")
+
+
+def run(args: argparse.Namespace) -> int:
+    """Generate the flights; print a one-line summary."""
+    from avlogs.sim import (
+        build_preset,
+        generate_dataset,
+        load_manifest,
+        manifest_root,
+        save_manifest,
+    )
+
+    if args.manifest is not None:
+        mpath = Path(args.manifest)
+        manifest = load_manifest(mpath)
+        root = manifest_root(mpath, manifest, args.out)
+        out_manifest: Path | None = None
+        strict = True
+    else:
+        preset = args.preset or "tiny"
+        manifest = build_preset(preset, args.seed)
+        root = Path(args.out) if args.out is not None else Path("runs") / f"sim-{preset}"
+        out_manifest = root / "manifest.yaml"
+        strict = False
+        if out_manifest.is_file():  # resume: reuse checksums of flights with equal specs
+            old = {e.flight_id: e for e in load_manifest(out_manifest).entries}
+            manifest = replace(
+                manifest,
+                entries=tuple(
+                    replace(e, sha256=old[e.flight_id].sha256)
+                    if e.flight_id in old and replace(old[e.flight_id], sha256=None) == e
+                    else e
+                    for e in manifest.entries
+                ),
+            )
+        save_manifest(manifest, out_manifest)
+    if args.only:
+        ids = {e.flight_id for e in manifest.entries}
+        unknown = sorted(set(args.only) - ids)
+        if unknown:
+            raise ConfigError(f"--only ids {unknown} are not in the manifest.")
+        sub = replace(
+            manifest, entries=tuple(e for e in manifest.entries if e.flight_id in set(args.only))
+        )
+        report = generate_dataset(
+            sub, root, workers=args.workers, progress=not args.quiet, strict_sha=strict
+        )
+        done = {e.flight_id: e.sha256 for e in report.manifest.entries}
+        full = replace(
+            manifest,
+            entries=tuple(
+                replace(e, sha256=done.get(e.flight_id, e.sha256)) for e in manifest.entries
+            ),
+        )
+        if out_manifest is not None:
+            save_manifest(full, out_manifest)
+    else:
+        report = generate_dataset(
+            manifest,
+            root,
+            workers=args.workers,
+            progress=not args.quiet,
+            manifest_out=out_manifest,
+            strict_sha=strict,
+        )
+    frames = sum(e.frames for e in report.manifest.entries if e.flight_id in report.generated)
+    print(
+        f"simulated {len(report.generated)} flights ({frames} frames) in {report.seconds:.1f} s,"
+        f" skipped {len(report.skipped)} already present; data root {root}"
+        + (f", manifest {out_manifest}" if out_manifest is not None else "")
+    )
+    return 0

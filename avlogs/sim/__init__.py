@@ -1,0 +1,81 @@
+"""Simulated flights: MuJoCo scenes around the five objects, written through io.
+
+Procedural object instances (:func:`build_instance`), per-flight indoor scenes
+(:func:`build_scene`), a headless renderer with the Bebop 2 intrinsics set exactly
+(:class:`SceneRenderer`), the two kinds of flight (free flights and grid scans, fully
+determined by a :class:`FlightSpec` and written by :func:`generate_flight`), dataset
+presets as manifests (:func:`build_preset`), the manifest itself
+(:func:`load_manifest`, :func:`save_manifest`, :func:`verify_manifest`), resumable
+multi-process generation (:func:`generate_dataset`) and contact sheets of grid scans
+(:func:`make_grid_sheet`). Same spec, same bytes: no wall clock, seeded randomness only.
+Importing the renderer picks a headless OpenGL backend (EGL, else OSMesa) unless
+``MUJOCO_GL`` is set.
+"""
+
+from __future__ import annotations
+
+from avlogs.io.manifest import (
+    Manifest,
+    ManifestEntry,
+    Problem,
+    file_sha256,
+    load_manifest,
+    manifest_root,
+    save_manifest,
+    verify_manifest,
+)
+from avlogs.sim.camera import look_at_rotation, mjcf_camera_attrs, pose_from_rotation, project_point
+from avlogs.sim.dataset import GenerationReport, generate_dataset
+from avlogs.sim.flights import (
+    GENERATOR,
+    SIM_VERSION,
+    CaptureConfig,
+    FlightSpec,
+    FreeFlightConfig,
+    GridScanConfig,
+    build_grid_spec,
+    generate_flight,
+)
+from avlogs.sim.objects import ObjectInstance, build_instance
+from avlogs.sim.presets import PRESETS, PresetConfig, build_preset, entry_from_spec, spec_from_entry
+from avlogs.sim.render import SceneRenderer
+from avlogs.sim.scene import Scene, SceneConfig, build_scene
+from avlogs.sim.sheet import cell_of_pose, make_grid_sheet
+
+__all__ = [
+    "GENERATOR",
+    "PRESETS",
+    "SIM_VERSION",
+    "CaptureConfig",
+    "FlightSpec",
+    "FreeFlightConfig",
+    "GenerationReport",
+    "GridScanConfig",
+    "Manifest",
+    "ManifestEntry",
+    "ObjectInstance",
+    "PresetConfig",
+    "Problem",
+    "Scene",
+    "SceneConfig",
+    "SceneRenderer",
+    "build_grid_spec",
+    "build_instance",
+    "build_preset",
+    "build_scene",
+    "cell_of_pose",
+    "entry_from_spec",
+    "file_sha256",
+    "generate_dataset",
+    "generate_flight",
+    "load_manifest",
+    "look_at_rotation",
+    "make_grid_sheet",
+    "manifest_root",
+    "mjcf_camera_attrs",
+    "pose_from_rotation",
+    "project_point",
+    "save_manifest",
+    "spec_from_entry",
+    "verify_manifest",
+]

@@ -1,0 +1,195 @@
+"""Generate every flight of a manifest, resumably, in one or several processes.
+
+A flight whose file already exists with the manifest's sha256 is skipped, so an
+interrupted run resumes where it stopped (files are written atomically, so a half file
+never sits under its real name). Workers are spawned processes, each building its own
+MuJoCo context; the bytes do not depend on the number of workers.
+"""
+
+from __future__ import annotations
+
+import multiprocessing as mp
+import sys
+import time
+from collections.abc import Callable
+from dataclasses import dataclass, replace
+from pathlib import Path
+from typing import TextIO
+
+from avlogs.errors import ConfigError, SimError
+from avlogs.io.manifest import (
+    Manifest,
+    ManifestEntry,
+    file_sha256,
+    resolve_entry_path,
+    save_manifest,
+)
+
+__all__ = ["GenerationReport", "Progress", "generate_dataset"]
+
+
+@dataclass(frozen=True, slots=True)
+class GenerationReport:
+    """What :func:`generate_dataset` did.
+
+    Attributes:
+        manifest: The manifest with every entry's sha256 and frame count filled in.
+        generated: Ids of flights rendered in this run.
+        skipped: Ids of flights already present with the right sha256.
+        seconds: Wall time of the run (s).
+    """
+
+    manifest: Manifest
+    generated: tuple[str, ...]
+    skipped: tuple[str, ...]
+    seconds: float
+
+
+class Progress:
+    """A one-line progress bar on a stream (stderr by default); silent when disabled."""
+
+    def __init__(self, total_frames: int, enabled: bool = True, stream: TextIO | None = None):
+        self.total = max(total_frames, 1)
+        self.done = 0
+        self.enabled = enabled
+        self.stream = stream if stream is not None else sys.stderr
+        self.start = time.perf_counter()
+        self._last = 0.0
+
+    def advance(self, frames: int, label: str = "") -> None:
+        """Count ``frames`` more frames done and redraw (at most 10 times a second)."""
+        self.done += frames
+        now = time.perf_counter()
+        if not self.enabled or (now - self._last < 0.1 and self.done < self.total):
+            return
+        self._last = now
+        rate = self.done / max(now - self.start, 1e-9)
+        eta = (self.total - self.done) / rate if rate > 0 else 0.0
+        filled = int(30 * self.done / self.total)
+        self.stream.write(
+            f"\r[{'#' * filled}{'.' * (30 - filled)}] {self.done}/{self.total} frames "
+            f"{rate:5.1f} fr/s ETA {eta:4.0f} s {label[:28]:<28}"
+        )
+        self.stream.flush()
+
+    def close(self) -> None:
+        """End the bar's line."""
+        if self.enabled:
+            self.stream.write("\n")
+            self.stream.flush()
+
+
+def _render_one(job: tuple[ManifestEntry, str]) -> tuple[str, str]:
+    """Worker: render one entry to its path; return (id, sha256)."""
+    from avlogs.sim.flights import generate_flight
+    from avlogs.sim.presets import spec_from_entry
+
+    entry, path = job
+    return entry.flight_id, generate_flight(spec_from_entry(entry), path)
+
+
+def generate_dataset(
+    manifest: Manifest,
+    root: str | Path,
+    *,
+    workers: int = 1,
+    progress: bool = True,
+    manifest_out: str | Path | None = None,
+    strict_sha: bool = True,
+    on_progress: Callable[[int], None] | None = None,
+) -> GenerationReport:
+    """Generate (or resume) every flight of ``manifest`` under ``root``.
+
+    Args:
+        manifest: Flights to produce.
+        root: Data root; entry paths are relative to it.
+        workers: Processes rendering in parallel (1: in this process).
+        progress: Show a progress bar on stderr.
+        manifest_out: Where to save the manifest with checksums, after each flight
+            (resumable); None saves nothing.
+        strict_sha: If an entry has a sha256 and the new file differs, raise (the
+            manifest's flights must reproduce exactly).
+        on_progress: Extra callback with frames completed (tests).
+
+    Returns:
+        The report, with the completed manifest.
+
+    Raises:
+        SimError: A regenerated flight does not match its manifest sha256.
+        ConfigError: Bad worker count or an entry path outside ``root``.
+    """
+    from avlogs.sim.presets import spec_from_entry
+
+    if workers < 1:
+        raise ConfigError(f"--workers must be >= 1, got {workers}.")
+    t0 = time.perf_counter()
+    base = Path(root)
+    base.mkdir(parents=True, exist_ok=True)
+    entries = list(manifest.entries)
+    for e in entries:  # fail early on bad parameters, before any rendering
+        spec_from_entry(e)
+    shas: dict[str, str | None] = {e.flight_id: e.sha256 for e in entries}
+    todo: list[tuple[ManifestEntry, str]] = []
+    skipped: list[str] = []
+    for e in entries:
+        file = resolve_entry_path(base, e)
+        if e.sha256 is not None and file.is_file() and file_sha256(file) == e.sha256:
+            skipped.append(e.flight_id)
+        else:
+            todo.append((e, str(file)))
+    bar = Progress(sum(e.frames for e, _ in todo), enabled=progress)
+
+    def finished(fid: str, sha: str) -> None:
+        want = shas[fid]
+        if strict_sha and want is not None and want != sha:
+            raise SimError(
+                f"Flight {fid} regenerated with sha256 {sha[:16]}…, the manifest says "
+                f"{want[:16]}…: the simulator or its libraries changed. Regenerate the "
+                "manifest with `avlogs simulate --preset …` or pin the versions."
+            )
+        shas[fid] = sha
+        if manifest_out is not None:
+            save_manifest(_with_shas(manifest, shas), manifest_out)
+
+    generated: list[str] = []
+    frames_of = {e.flight_id: e.frames for e in entries}
+    if workers == 1 or len(todo) <= 1:
+        from avlogs.sim.flights import generate_flight
+
+        for e, path in todo:
+            done = [0]
+
+            def tick(n: int, done: list[int] = done, label: str = e.flight_id) -> None:
+                bar.advance(n - done[0], label)
+                if on_progress is not None:
+                    on_progress(n - done[0])
+                done[0] = n
+
+            sha = generate_flight(spec_from_entry(e), path, on_frame=tick)
+            finished(e.flight_id, sha)
+            generated.append(e.flight_id)
+    else:
+        ctx = mp.get_context("spawn")
+        with ctx.Pool(processes=min(workers, len(todo))) as pool:
+            for fid, sha in pool.imap_unordered(_render_one, todo):
+                bar.advance(frames_of[fid], fid)
+                if on_progress is not None:
+                    on_progress(frames_of[fid])
+                finished(fid, sha)
+                generated.append(fid)
+    bar.close()
+    order = {e.flight_id: i for i, e in enumerate(entries)}
+    generated.sort(key=order.__getitem__)
+    return GenerationReport(
+        manifest=_with_shas(manifest, shas),
+        generated=tuple(generated),
+        skipped=tuple(skipped),
+        seconds=time.perf_counter() - t0,
+    )
+
+
+def _with_shas(manifest: Manifest, shas: dict[str, str | None]) -> Manifest:
+    return replace(
+        manifest,
+        entries=tuple(replace(e, sha256=shas.get(e.flight_id, e.sha256)) for e in manifest.entries),
+    )

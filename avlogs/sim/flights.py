@@ -1,0 +1,524 @@
+"""Simulated flights: free flights (data collection) and grid scans, written through io.
+
+A :class:`FlightSpec` fully determines a flight: the same spec always writes the same
+bytes (no wall clock, seeded randomness only, bit-exact MuJoCo rendering). Free flights
+hover at random offsets around the object with small drift and log the ``cmd_vel``
+commands that moved the UAV; grid scans visit every cell of a :class:`GridSpec` lattice
+in the plane parallel to the image plane, in serpentine order, logging exact poses.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+from collections.abc import Callable, Iterator
+from dataclasses import dataclass, field, fields
+from pathlib import Path
+from typing import Any, Final
+
+import cv2
+import numpy as np
+import numpy.typing as npt
+
+from avlogs.errors import ConfigError
+from avlogs.io import FlightWriter, encode_png
+from avlogs.io.manifest import file_sha256
+from avlogs.sim.camera import look_at_rotation, pose_from_rotation
+from avlogs.sim.objects import build_instance
+from avlogs.sim.render import SceneRenderer
+from avlogs.sim.scene import Scene, SceneConfig, build_scene
+from avlogs.types import (
+    BEBOP2_CAMERA,
+    DEFAULT_CLASSES,
+    CameraModel,
+    FlightKind,
+    FlightMeta,
+    FlightSource,
+    GridSpec,
+    Pose,
+    Split,
+)
+
+__all__ = [
+    "GENERATOR",
+    "SIM_VERSION",
+    "START_NS",
+    "CaptureConfig",
+    "FlightSpec",
+    "FreeFlightConfig",
+    "GridScanConfig",
+    "build_grid_spec",
+    "config_from_dict",
+    "generate_flight",
+]
+
+#: Generator name and version written into every simulated flight's metadata. Bump the
+#: version whenever a change alters the bytes a spec produces.
+GENERATOR: Final = "avlogs.sim"
+SIM_VERSION: Final = "1"
+
+#: Stamp of the first message of every simulated flight (fixed: no wall clock in files).
+START_NS: Final = 1_000_000_000
+
+
+@dataclass(frozen=True, slots=True)
+class CaptureConfig:
+    """Sensor model: noise, compression, lens, ground truth.
+
+    Attributes:
+        jpeg_quality: (min, max) JPEG quality, drawn per flight.
+        noise_sigma: (min, max) std of additive Gaussian sensor noise (grey levels, 0-255),
+            drawn per flight.
+        distort: Apply the camera's plumb-bob distortion (Bebop's is small) to the pinhole
+            render; if False the logged camera has zero distortion.
+        masks: Also render and log the object's ground-truth mask for every frame.
+    """
+
+    jpeg_quality: tuple[int, int] = (80, 92)
+    noise_sigma: tuple[float, float] = (1.0, 4.0)
+    distort: bool = True
+    masks: bool = False
+
+    def __post_init__(self) -> None:
+        lo, hi = self.jpeg_quality
+        if not 1 <= lo <= hi <= 100:
+            raise ConfigError(f"jpeg_quality must be 1 <= min <= max <= 100, got {lo}, {hi}.")
+        a, b = self.noise_sigma
+        if not 0 <= a <= b:
+            raise ConfigError(f"noise_sigma must be 0 <= min <= max, got {a}, {b}.")
+
+
+@dataclass(frozen=True, slots=True)
+class FreeFlightConfig:
+    """A free flight: hover at random waypoints near the object (the paper's data).
+
+    The object's offset from the image centre at each waypoint is drawn from a Gaussian
+    of std ``offset_sigma_px``, clipped to ``offset_max_px``: this distribution decides how
+    centred the training data is, hence how much centring the object can help the
+    paper's (not translation-invariant) CNN (DESIGN §8).
+
+    Attributes:
+        frames: Frames in the flight.
+        frame_period_ns: Time between frames (ns).
+        hover_frames: Frames per waypoint before flying to the next.
+        target_size_px: (min, max) size of the object's largest dimension in pixels at
+            the standoff, drawn per waypoint (sets the standoff distance).
+        offset_sigma_px: Std of the object's (x, y) offset from the image centre (px).
+        offset_max_px: Offsets are clipped to +- this (px).
+        drift_px: Std of the hover drift per frame (px, random walk around the waypoint).
+        azimuth_jitter_rad: Std of the viewpoint's azimuth change between waypoints.
+        roll_jitter_rad: Std of the camera roll.
+    """
+
+    frames: int = 100
+    frame_period_ns: int = 200_000_000
+    hover_frames: int = 4
+    target_size_px: tuple[float, float] = (170.0, 290.0)
+    offset_sigma_px: tuple[float, float] = (120.0, 70.0)
+    offset_max_px: tuple[float, float] = (380.0, 220.0)
+    drift_px: float = 3.0
+    azimuth_jitter_rad: float = 0.3
+    roll_jitter_rad: float = 0.03
+
+    def __post_init__(self) -> None:
+        if self.frames < 1 or self.hover_frames < 1 or self.frame_period_ns < 1:
+            raise ConfigError(
+                f"frames, hover_frames and frame_period_ns must be >= 1, got {self.frames}, "
+                f"{self.hover_frames}, {self.frame_period_ns}."
+            )
+        lo, hi = self.target_size_px
+        if not 0 < lo <= hi:
+            raise ConfigError(f"target_size_px must be 0 < min <= max, got {lo}, {hi}.")
+        if min(self.offset_sigma_px) < 0 or min(self.offset_max_px) < 0 or self.drift_px < 0:
+            raise ConfigError("offset_sigma_px, offset_max_px and drift_px must be >= 0.")
+
+
+@dataclass(frozen=True, slots=True)
+class GridScanConfig:
+    """A grid scan: one view per lattice cell (several with ``frames_per_cell``).
+
+    The lattice spacing is ``step_multiple`` paper steps of ``step_px`` (image shift of
+    the object, measured along x with fx): ``spacing_m = step_multiple * step_px * Z /
+    fx``. The default, 2 steps (20 px) over +-440 x +-260 px, is 45 x 27 = 1,215 cells;
+    a replay's 10-px step moves half a cell, so the replay rounds to cells (see
+    docs/sim.md). ``step_multiple=1`` gives the paper's exact lattice (89 x 53 cells).
+
+    Attributes:
+        step_px: One paper step (px).
+        step_multiple: Paper steps per lattice cell.
+        extent_px: Half extent (x, y) of the lattice as image shift (px); the half cell
+            counts are ``floor(extent / (step_multiple * step_px))``.
+        target_size_px: Size of the object's largest dimension at the centre cell (px).
+        frames_per_cell: Views per cell (each with fresh noise and hover jitter).
+        jitter_px: Std of the hover jitter of repeated views (px); the first view of a
+            cell is exact.
+        cell_period_ns: Time between views (ns).
+    """
+
+    step_px: float = 10.0
+    step_multiple: int = 2
+    extent_px: tuple[float, float] = (440.0, 260.0)
+    target_size_px: float = 230.0
+    frames_per_cell: int = 1
+    jitter_px: float = 1.5
+    cell_period_ns: int = 100_000_000
+
+    def __post_init__(self) -> None:
+        if self.step_px <= 0 or self.step_multiple < 1:
+            raise ConfigError(
+                f"step_px must be > 0 and step_multiple >= 1, got {self.step_px}, "
+                f"{self.step_multiple}."
+            )
+        if min(self.extent_px) < 0 or self.target_size_px <= 0:
+            raise ConfigError(
+                f"extent_px must be >= 0 and target_size_px > 0, got {self.extent_px}, "
+                f"{self.target_size_px}."
+            )
+        if self.frames_per_cell < 1 or self.cell_period_ns < 1 or self.jitter_px < 0:
+            raise ConfigError("frames_per_cell and cell_period_ns must be >= 1, jitter_px >= 0.")
+
+    @property
+    def half_cells(self) -> tuple[int, int]:
+        """Half cell counts (half_x, half_y) of the lattice."""
+        cell = self.step_multiple * self.step_px
+        return (int(self.extent_px[0] // cell), int(self.extent_px[1] // cell))
+
+
+@dataclass(frozen=True, slots=True)
+class FlightSpec:
+    """Everything that determines one simulated flight.
+
+    Attributes:
+        flight_id: Name of the flight (file stem).
+        label: Object class.
+        instance_index: Instance number within the class (names it ``label-NN``).
+        instance_seed: Seed of the object instance.
+        kind: ``FREE_FLIGHT`` or ``GRID_SCAN``.
+        split: Dataset split (by instance).
+        seed: Seed of the scene, trajectory and sensor noise.
+        free: Free-flight parameters (kind FREE_FLIGHT).
+        grid: Grid-scan parameters (kind GRID_SCAN).
+        capture: Sensor model.
+        scene: Scene variation.
+    """
+
+    flight_id: str
+    label: str
+    instance_index: int
+    instance_seed: int
+    kind: FlightKind
+    split: Split
+    seed: int
+    free: FreeFlightConfig | None = None
+    grid: GridScanConfig | None = None
+    capture: CaptureConfig = field(default_factory=CaptureConfig)
+    scene: SceneConfig = field(default_factory=SceneConfig)
+
+    def __post_init__(self) -> None:
+        if self.label not in DEFAULT_CLASSES:
+            raise ConfigError(
+                f"Flight {self.flight_id!r}: unknown label {self.label!r}; expected one of "
+                f"{list(DEFAULT_CLASSES)}."
+            )
+        if self.kind is FlightKind.FREE_FLIGHT and (self.free is None or self.grid is not None):
+            raise ConfigError(f"Free flight {self.flight_id!r} needs `free` and no `grid`.")
+        if self.kind is FlightKind.GRID_SCAN and (self.grid is None or self.free is not None):
+            raise ConfigError(f"Grid scan {self.flight_id!r} needs `grid` and no `free`.")
+        if self.kind not in (FlightKind.FREE_FLIGHT, FlightKind.GRID_SCAN):
+            raise ConfigError(f"The simulator writes free flights and grid scans, not {self.kind}.")
+
+    @property
+    def instance_name(self) -> str:
+        """Instance name ``label-NN``."""
+        return f"{self.label}-{self.instance_index:02d}"
+
+    @property
+    def frame_count(self) -> int:
+        """Number of camera frames the flight will hold."""
+        if self.free is not None:
+            return self.free.frames
+        assert self.grid is not None  # guaranteed by __post_init__
+        hx, hy = self.grid.half_cells
+        return (2 * hx + 1) * (2 * hy + 1) * self.grid.frames_per_cell
+
+
+def config_from_dict(cls: type[Any], data: dict[str, Any]) -> Any:
+    """Build a config dataclass from a plain dict (YAML), turning lists into tuples.
+
+    Raises:
+        ConfigError: Unknown keys or invalid values.
+    """
+    names = {f.name for f in fields(cls)}
+    unknown = sorted(set(data) - names)
+    if unknown:
+        raise ConfigError(f"Unknown {cls.__name__} keys {unknown}; known: {sorted(names)}.")
+    clean = {k: tuple(v) if isinstance(v, list) else v for k, v in data.items()}
+    try:
+        return cls(**clean)
+    except TypeError as err:
+        raise ConfigError(f"Bad {cls.__name__} values {data!r}: {err}") from err
+
+
+def build_grid_spec(scene: Scene, config: GridScanConfig, camera: CameraModel) -> GridSpec:
+    """Return the lattice of a grid scan of ``scene`` (centre cell looks at the object)."""
+    standoff = camera.fx_px * scene.instance.extent_m / config.target_size_px
+    rot = _view_rotation(scene.azimuth_rad, scene.pitch_rad)
+    origin = -standoff * rot[:, 2]
+    hx, hy = config.half_cells
+    return GridSpec(
+        origin_m=_t3(origin),
+        u_axis=_t3(rot[:, 0]),
+        v_axis=_t3(rot[:, 1]),
+        spacing_m=config.step_multiple * config.step_px * standoff / camera.fx_px,
+        half_x=hx,
+        half_y=hy,
+        standoff_m=standoff,
+        frames_per_cell=config.frames_per_cell,
+    )
+
+
+# -- internals -------------------------------------------------------------------------
+
+
+def _t3(v: npt.ArrayLike) -> tuple[float, float, float]:
+    a = np.asarray(v, dtype=np.float64)
+    return (float(a[0]), float(a[1]), float(a[2]))
+
+
+def _view_rotation(
+    azimuth_rad: float, pitch_rad: float, roll_rad: float = 0.0
+) -> npt.NDArray[np.float64]:
+    """Optical rotation of a camera at ``azimuth`` around the object, tilted down ``pitch``."""
+    fwd = np.array(
+        [
+            -math.cos(pitch_rad) * math.cos(azimuth_rad),
+            -math.cos(pitch_rad) * math.sin(azimuth_rad),
+            -math.sin(pitch_rad),
+        ]
+    )
+    return look_at_rotation(-fwd, np.zeros(3), roll_rad)
+
+
+class _Sensor:
+    """Distortion, noise and JPEG encoding of rendered frames (one per flight)."""
+
+    def __init__(self, camera: CameraModel, capture: CaptureConfig, rng: np.random.Generator):
+        self.quality = int(rng.integers(capture.jpeg_quality[0], capture.jpeg_quality[1] + 1))
+        self.sigma = float(rng.uniform(*capture.noise_sigma))
+        self.rng = rng
+        h, w = camera.height_px, camera.width_px
+        self._bank: npt.NDArray[np.int16] | None = None
+        if self.sigma > 0:
+            self._bank = np.round(
+                rng.standard_normal((2, h + 32, w + 32, 3), dtype=np.float32) * self.sigma
+            ).astype(np.int16)
+        self._maps: tuple[npt.NDArray[Any], npt.NDArray[Any]] | None = None
+        if capture.distort and any(camera.distortion):
+            k = np.array(
+                [[camera.fx_px, 0, camera.cx_px], [0, camera.fy_px, camera.cy_px], [0, 0, 1]],
+                dtype=np.float64,
+            )
+            yy, xx = np.mgrid[0:h, 0:w].astype(np.float32)
+            pts = np.stack([xx.ravel(), yy.ravel()], axis=1).reshape(-1, 1, 2)
+            src = cv2.undistortPoints(pts, k, np.asarray(camera.distortion), P=k).reshape(h, w, 2)
+            self._maps = cv2.convertMaps(src[..., 0], src[..., 1], cv2.CV_16SC2)
+        self._h, self._w = h, w
+
+    def _distort(self, img: npt.NDArray[np.uint8], nearest: bool = False) -> npt.NDArray[np.uint8]:
+        if self._maps is None:
+            return img
+        interp = cv2.INTER_NEAREST if nearest else cv2.INTER_LINEAR
+        return np.asarray(
+            cv2.remap(img, self._maps[0], self._maps[1], interp, borderMode=cv2.BORDER_REPLICATE),
+            dtype=np.uint8,
+        )
+
+    def frame(self, rgb: npt.NDArray[np.uint8]) -> bytes:
+        bgr = self._distort(np.asarray(cv2.cvtColor(rgb, cv2.COLOR_RGB2BGR), dtype=np.uint8))
+        if self._bank is not None:
+            k = int(self.rng.integers(0, 2))
+            oy, ox = (int(v) for v in self.rng.integers(0, 32, size=2))
+            noise = self._bank[k, oy : oy + self._h, ox : ox + self._w]
+            noisy = cv2.add(bgr.astype(np.int16), noise, dtype=cv2.CV_16S)
+            bgr = np.clip(noisy, 0, 255).astype(np.uint8)
+        ok, buf = cv2.imencode(".jpg", bgr, [cv2.IMWRITE_JPEG_QUALITY, self.quality])
+        if not ok:  # pragma: no cover
+            raise ConfigError("JPEG encoding failed")
+        return bytes(buf.tobytes())
+
+    def mask(self, mask: npt.NDArray[np.uint8]) -> bytes:
+        return encode_png(self._distort(mask, nearest=True))
+
+
+def _camera_for(spec: FlightSpec, camera: CameraModel) -> CameraModel:
+    if spec.capture.distort:
+        return camera
+    return CameraModel(
+        width_px=camera.width_px,
+        height_px=camera.height_px,
+        fx_px=camera.fx_px,
+        fy_px=camera.fy_px,
+        cx_px=camera.cx_px,
+        cy_px=camera.cy_px,
+        distortion=(0.0,) * len(camera.distortion),
+        distortion_model=camera.distortion_model,
+    )
+
+
+def _free_poses(
+    spec: FlightSpec, scene: Scene, camera: CameraModel, rng: np.random.Generator
+) -> Iterator[tuple[Pose, float]]:
+    """Yield (pose, azimuth) of every frame of a free flight."""
+    cfg = spec.free
+    assert cfg is not None
+    extent = scene.instance.extent_m
+    sx, sy = cfg.offset_sigma_px
+    mx, my = cfg.offset_max_px
+    for k in range(cfg.frames):
+        if k % cfg.hover_frames == 0:
+            az = scene.azimuth_rad + float(rng.normal(0.0, cfg.azimuth_jitter_rad))
+            pitch = float(rng.uniform(*spec.scene.pitch_rad))
+            z = camera.fx_px * extent / float(rng.uniform(*cfg.target_size_px))
+            off = np.array(
+                [np.clip(rng.normal(0, sx), -mx, mx), np.clip(rng.normal(0, sy), -my, my)]
+            )
+        off = off + rng.normal(0.0, cfg.drift_px, size=2)
+        roll = float(rng.normal(0.0, cfg.roll_jitter_rad))
+        rot = _view_rotation(az, pitch, roll)
+        # Moving the camera by -d (m) along an image axis shifts the object by +d*f/Z px.
+        pos = (
+            -z * rot[:, 2]
+            - (off[0] * z / camera.fx_px) * rot[:, 0]
+            - (off[1] * z / camera.fy_px) * rot[:, 1]
+        )
+        yield pose_from_rotation(pos, rot), az
+
+
+def _body_velocity(
+    p0: Pose, p1: Pose, az0: float, az1: float, dt_s: float
+) -> tuple[tuple[float, float, float], tuple[float, float, float]]:
+    """Bebop ``cmd_vel`` (body frame x forward, y left, z up) that flies p0 → p1 in dt."""
+    v = (np.asarray(p1.position_m) - np.asarray(p0.position_m)) / dt_s
+    fwd = np.array([-math.cos(az0), -math.sin(az0), 0.0])
+    left = np.array([-fwd[1], fwd[0], 0.0])
+    yaw_rate = math.remainder(az1 - az0, 2 * math.pi) / dt_s
+    return (float(v @ fwd), float(v @ left), float(v[2])), (0.0, 0.0, yaw_rate)
+
+
+def generate_flight(
+    spec: FlightSpec,
+    path: str | os.PathLike[str],
+    *,
+    camera: CameraModel = BEBOP2_CAMERA,
+    on_frame: Callable[[int], None] | None = None,
+) -> str:
+    """Render and write one flight; return the sha256 of the file written.
+
+    Args:
+        spec: The flight.
+        path: Output ``.mcap`` file (written atomically).
+        camera: Intrinsics (the Bebop 2 front camera by default).
+        on_frame: Called with the number of frames written after each frame (progress).
+
+    Returns:
+        Hex sha256 of the finished file.
+    """
+    instance = build_instance(spec.label, spec.instance_index, spec.instance_seed)
+    scene = build_scene(instance, spec.seed, camera, spec.scene)
+    rng = np.random.default_rng([spec.seed, 0xF11647])
+    sensor = _Sensor(camera, spec.capture, rng)
+    grid = build_grid_spec(scene, spec.grid, camera) if spec.grid is not None else None
+    extra = {
+        "instance_seed": str(spec.instance_seed),
+        "scene_azimuth_rad": f"{scene.azimuth_rad:.6f}",
+        "scene_pitch_rad": f"{scene.pitch_rad:.6f}",
+        "jpeg_quality": str(sensor.quality),
+        "noise_sigma": f"{sensor.sigma:.4f}",
+        "extent_m": f"{instance.extent_m:.6f}",
+    }
+    if spec.free is not None:
+        extra["offset_sigma_px"] = (
+            f"{spec.free.offset_sigma_px[0]:g},{spec.free.offset_sigma_px[1]:g}"
+        )
+    if spec.grid is not None:
+        extra["step_px"] = f"{spec.grid.step_px:g}"
+        extra["step_multiple"] = str(spec.grid.step_multiple)
+    meta = FlightMeta(
+        flight_id=spec.flight_id,
+        label=spec.label,
+        kind=spec.kind,
+        source=FlightSource.SIM,
+        camera=_camera_for(spec, camera),
+        instance=spec.instance_name,
+        split=spec.split,
+        grid=grid,
+        generator=GENERATOR,
+        generator_version=SIM_VERSION,
+        seed=spec.seed,
+        extra=extra,
+    )
+    out = Path(path)
+    with SceneRenderer(scene, camera) as renderer, FlightWriter(out, meta) as writer:
+
+        def shoot(stamp_ns: int, pose: Pose) -> None:
+            if spec.capture.masks:
+                rgb, mask = renderer.render_with_mask(pose)
+                writer.add_frame(stamp_ns, sensor.frame(rgb))
+                writer.add_mask(stamp_ns, sensor.mask(mask))
+            else:
+                writer.add_frame(stamp_ns, sensor.frame(renderer.render(pose)))
+            writer.add_pose(stamp_ns, pose)
+
+        count = 0
+        if spec.free is not None:
+            period = spec.free.frame_period_ns
+            prev: tuple[Pose, float] | None = None
+            for k, (pose, az) in enumerate(_free_poses(spec, scene, camera, rng)):
+                stamp = START_NS + k * period
+                if prev is not None:
+                    lin, ang = _body_velocity(prev[0], pose, prev[1], az, period * 1e-9)
+                    writer.add_cmd_vel(stamp - period, lin, ang)
+                shoot(stamp, pose)
+                prev = (pose, az)
+                count += 1
+                if on_frame is not None:
+                    on_frame(count)
+            if prev is not None:  # hover command after the last frame: stop
+                writer.add_cmd_vel(START_NS + spec.free.frames * period, (0.0, 0.0, 0.0))
+        else:
+            assert grid is not None and spec.grid is not None
+            _scan(spec.grid, grid, camera, rng, shoot, writer, on_frame)
+    return file_sha256(out)
+
+
+def _scan(
+    cfg: GridScanConfig,
+    grid: GridSpec,
+    camera: CameraModel,
+    rng: np.random.Generator,
+    shoot: Callable[[int, Pose], None],
+    writer: FlightWriter,
+    on_frame: Callable[[int], None] | None,
+) -> None:
+    rot = np.stack([grid.u_axis, grid.v_axis, np.cross(grid.u_axis, grid.v_axis)], axis=1)
+    cell_steps = cfg.step_multiple
+    stamp = START_NS
+    count = 0
+    prev: tuple[int, int] | None = None
+    jitter_m = cfg.jitter_px * grid.standoff_m / camera.fx_px
+    for row, iy in enumerate(range(-grid.half_y, grid.half_y + 1)):
+        xs = range(-grid.half_x, grid.half_x + 1)
+        for ix in xs if row % 2 == 0 else reversed(xs):
+            if prev is not None:
+                writer.add_step(stamp - 1, (ix - prev[0]) * cell_steps, (iy - prev[1]) * cell_steps)
+            base = np.asarray(grid.cell_position_m(ix, iy))
+            for rep in range(grid.frames_per_cell):
+                pos = base
+                if rep > 0 and jitter_m > 0:
+                    pos = base + rot @ np.append(rng.normal(0.0, jitter_m, size=2), 0.0)
+                shoot(stamp, pose_from_rotation(pos, rot))
+                stamp += cfg.cell_period_ns
+                count += 1
+                if on_frame is not None:
+                    on_frame(count)
+            prev = (ix, iy)

@@ -1,0 +1,225 @@
+"""Dataset presets (``tiny``, ``demo``, ``paper``) as manifests, and entry ↔ spec conversion.
+
+A preset is a pure function of the dataset seed: it lists every flight (instance,
+split, kind, seed, parameters) without rendering anything. Splits are by instance: an
+instance's flights all share its split, so no test view was ever seen in training.
+"""
+
+from __future__ import annotations
+
+from dataclasses import asdict, dataclass, field
+from typing import Any, Final
+
+import numpy as np
+
+from avlogs.errors import ConfigError
+from avlogs.io.manifest import Manifest, ManifestEntry
+from avlogs.sim.flights import (
+    CaptureConfig,
+    FlightSpec,
+    FreeFlightConfig,
+    GridScanConfig,
+    config_from_dict,
+)
+from avlogs.sim.scene import SceneConfig
+from avlogs.types import DEFAULT_CLASSES, FlightKind, Split
+
+__all__ = ["PRESETS", "PresetConfig", "build_preset", "entry_from_spec", "spec_from_entry"]
+
+
+@dataclass(frozen=True, slots=True)
+class PresetConfig:
+    """Shape of a dataset.
+
+    Attributes:
+        name: Preset name.
+        train_instances: Instances per class in the train split.
+        val_instances: Instances per class in the val split.
+        test_instances: Instances per class in the test split.
+        free_flights_per_instance: Free flights (each its own scene) per instance.
+        free: Free-flight parameters.
+        grids_per_test_instance: Grid scans (each its own scene) per test instance.
+        grid: Grid-scan parameters.
+        classes: Classes in the dataset.
+        grid_classes: Classes that get grid scans (all by default).
+        capture: Sensor model of free flights.
+        grid_capture: Sensor model of grid scans.
+    """
+
+    name: str
+    train_instances: int
+    val_instances: int
+    test_instances: int
+    free_flights_per_instance: int
+    free: FreeFlightConfig
+    grids_per_test_instance: int
+    grid: GridScanConfig
+    classes: tuple[str, ...] = DEFAULT_CLASSES
+    grid_classes: tuple[str, ...] = DEFAULT_CLASSES
+    capture: CaptureConfig = field(default_factory=CaptureConfig)
+    grid_capture: CaptureConfig = field(default_factory=CaptureConfig)
+
+    def __post_init__(self) -> None:
+        if min(self.train_instances, self.val_instances, self.test_instances) < 0:
+            raise ConfigError(f"Preset {self.name!r}: instance counts must be >= 0.")
+        if self.grids_per_test_instance > 0 and self.test_instances == 0:
+            raise ConfigError(f"Preset {self.name!r}: grid scans need test instances.")
+        unknown = sorted(set(self.grid_classes) - set(self.classes))
+        if unknown:
+            raise ConfigError(f"Preset {self.name!r}: unknown grid classes {unknown}.")
+
+
+#: The presets. ``tiny`` for tests (seconds), ``demo`` for ``make demo`` (minutes on two
+#: cores), ``paper`` mirrors the paper (10,000 free-flight images, 7,000/3,000).
+PRESETS: Final[dict[str, PresetConfig]] = {
+    "tiny": PresetConfig(
+        name="tiny",
+        train_instances=1,
+        val_instances=0,
+        test_instances=1,
+        free_flights_per_instance=1,
+        free=FreeFlightConfig(frames=3, hover_frames=2),
+        grids_per_test_instance=1,
+        grid=GridScanConfig(step_multiple=12, extent_px=(120.0, 120.0)),
+        classes=("pen", "mug"),
+        grid_classes=("mug",),
+        capture=CaptureConfig(masks=True),
+        grid_capture=CaptureConfig(masks=True),
+    ),
+    "demo": PresetConfig(
+        name="demo",
+        train_instances=5,
+        val_instances=1,
+        test_instances=3,
+        free_flights_per_instance=2,
+        free=FreeFlightConfig(frames=30),
+        grids_per_test_instance=1,
+        grid=GridScanConfig(step_multiple=4),
+        grid_capture=CaptureConfig(masks=True),
+    ),
+    "paper": PresetConfig(
+        name="paper",
+        train_instances=7,
+        val_instances=0,
+        test_instances=3,
+        free_flights_per_instance=2,
+        free=FreeFlightConfig(frames=100),
+        grids_per_test_instance=2,
+        grid=GridScanConfig(),
+        grid_capture=CaptureConfig(masks=True),
+    ),
+}
+
+_KIND_CODE: Final = {FlightKind.FREE_FLIGHT: 1, FlightKind.GRID_SCAN: 2}
+
+
+def _derive(*key: int) -> int:
+    return int(np.random.SeedSequence(list(key)).generate_state(1, dtype=np.uint32)[0])
+
+
+def entry_from_spec(spec: FlightSpec, path: str) -> ManifestEntry:
+    """Return the manifest entry of ``spec`` (frames filled, sha256 unknown)."""
+    params: dict[str, Any] = {
+        "instance_index": spec.instance_index,
+        "instance_seed": spec.instance_seed,
+    }
+    if spec.free is not None:
+        params["free"] = _plain(asdict(spec.free))
+    if spec.grid is not None:
+        params["grid"] = _plain(asdict(spec.grid))
+    params["capture"] = _plain(asdict(spec.capture))
+    params["scene"] = _plain(asdict(spec.scene))
+    return ManifestEntry(
+        flight_id=spec.flight_id,
+        path=path,
+        label=spec.label,
+        instance=spec.instance_name,
+        kind=spec.kind,
+        split=spec.split,
+        seed=spec.seed,
+        params=params,
+        frames=spec.frame_count,
+    )
+
+
+def _plain(d: dict[str, Any]) -> dict[str, Any]:
+    return {k: list(v) if isinstance(v, tuple) else v for k, v in d.items()}
+
+
+def spec_from_entry(entry: ManifestEntry) -> FlightSpec:
+    """Rebuild the flight spec a manifest entry describes.
+
+    Raises:
+        ConfigError: Missing or invalid generator parameters.
+    """
+    p = entry.params
+    try:
+        index, iseed = int(p["instance_index"]), int(p["instance_seed"])
+    except (KeyError, TypeError, ValueError) as err:
+        raise ConfigError(
+            f"Flight {entry.flight_id!r}: params need integer 'instance_index' and "
+            f"'instance_seed' ({err!r})."
+        ) from err
+    free = config_from_dict(FreeFlightConfig, p["free"]) if "free" in p else None
+    grid = config_from_dict(GridScanConfig, p["grid"]) if "grid" in p else None
+    capture = config_from_dict(CaptureConfig, p.get("capture", {}))
+    scene = config_from_dict(SceneConfig, p.get("scene", {}))
+    return FlightSpec(
+        flight_id=entry.flight_id,
+        label=entry.label,
+        instance_index=index,
+        instance_seed=iseed,
+        kind=entry.kind,
+        split=entry.split,
+        seed=entry.seed,
+        free=free,
+        grid=grid,
+        capture=capture,
+        scene=scene,
+    )
+
+
+def build_preset(name: str, seed: int = 0) -> Manifest:
+    """List the flights of preset ``name`` for dataset seed ``seed`` (nothing rendered).
+
+    Raises:
+        ConfigError: Unknown preset.
+    """
+    cfg = PRESETS.get(name)
+    if cfg is None:
+        raise ConfigError(f"Unknown preset {name!r}; choose one of {sorted(PRESETS)}.")
+    splits = (
+        [Split.TRAIN] * cfg.train_instances
+        + [Split.VAL] * cfg.val_instances
+        + [Split.TEST] * cfg.test_instances
+    )
+    entries: list[ManifestEntry] = []
+    for kind in (FlightKind.FREE_FLIGHT, FlightKind.GRID_SCAN):
+        for label in cfg.classes:
+            ci = DEFAULT_CLASSES.index(label)
+            for index, split in enumerate(splits):
+                if kind is FlightKind.FREE_FLIGHT:
+                    count = cfg.free_flights_per_instance
+                elif split is Split.TEST and label in cfg.grid_classes:
+                    count = cfg.grids_per_test_instance
+                else:
+                    count = 0
+                iseed = _derive(seed, ci, index, 0)
+                for n in range(count):
+                    fseed = _derive(seed, ci, index, _KIND_CODE[kind], n + 1)
+                    tag = "free" if kind is FlightKind.FREE_FLIGHT else "grid"
+                    fid = f"{cfg.name}-{label}-{index:02d}-{tag}{n}"
+                    spec = FlightSpec(
+                        flight_id=fid,
+                        label=label,
+                        instance_index=index,
+                        instance_seed=iseed,
+                        kind=kind,
+                        split=split,
+                        seed=fseed,
+                        free=cfg.free if kind is FlightKind.FREE_FLIGHT else None,
+                        grid=cfg.grid if kind is FlightKind.GRID_SCAN else None,
+                        capture=cfg.capture if kind is FlightKind.FREE_FLIGHT else cfg.grid_capture,
+                    )
+                    entries.append(entry_from_spec(spec, f"{tag}/{fid}.mcap"))
+    return Manifest(entries=tuple(entries), name=cfg.name, seed=seed, root=".")

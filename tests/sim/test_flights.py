@@ -1,0 +1,131 @@
+"""Flights from the tiny preset: metadata, grid spec, commands, masks, determinism."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from avlogs.errors import ConfigError
+from avlogs.io import decode_image, open_flight, schema
+from avlogs.sim import (
+    FlightSpec,
+    FreeFlightConfig,
+    GenerationReport,
+    GridScanConfig,
+    build_preset,
+    cell_of_pose,
+    generate_dataset,
+    load_manifest,
+)
+from avlogs.types import BEBOP2_CAMERA, FlightKind, FlightSource, Split
+
+
+def _flight(root: Path, report: GenerationReport, kind: FlightKind) -> Path:
+    entry = next(e for e in report.manifest.entries if e.kind is kind)
+    return root / entry.path
+
+
+def test_grid_scan_metadata_and_poses(tiny_dataset: tuple[Path, GenerationReport]) -> None:
+    root, report = tiny_dataset
+    flight = open_flight(_flight(root, report, FlightKind.GRID_SCAN))
+    meta = flight.meta
+    assert meta.kind is FlightKind.GRID_SCAN and meta.source is FlightSource.SIM
+    assert meta.label == "mug" and meta.split is Split.TEST and meta.instance == "mug-01"
+    assert meta.camera == BEBOP2_CAMERA
+    grid = meta.grid
+    assert grid is not None
+    assert grid.shape == (3, 3)
+    # 12 paper steps of 10 px per cell: spacing = 120 * Z / fx.
+    assert grid.spacing_m == pytest.approx(120 * grid.standoff_m / BEBOP2_CAMERA.fx_px)
+    cells = [cell_of_pose(grid, f.pose) for f in flight.iter_frames(decode=False) if f.pose]
+    assert sorted(cells) == sorted((x, y) for x in (-1, 0, 1) for y in (-1, 0, 1))
+    topics = {t.topic: t.count for t in flight.summary.topics}
+    assert topics[schema.TOPIC_IMAGE] == topics[schema.TOPIC_POSE] == 9
+    assert topics[schema.TOPIC_STEP_CMD] == 8
+    assert topics[schema.TOPIC_GT_MASK] == 9
+
+
+def test_free_flight_commands_and_masks(tiny_dataset: tuple[Path, GenerationReport]) -> None:
+    root, report = tiny_dataset
+    flight = open_flight(_flight(root, report, FlightKind.FREE_FLIGHT))
+    topics = {t.topic: t.count for t in flight.summary.topics}
+    assert topics[schema.TOPIC_IMAGE] == 3
+    assert topics[schema.TOPIC_CMD_VEL] == 3
+    assert topics[schema.TOPIC_GT_MASK] == 3
+    frames = list(flight.iter_frames())
+    assert frames[0].image is not None and frames[0].image.shape == (480, 856, 3)
+    masks = [
+        decode_image(bytes(m.data), grey=True)
+        for _, _, m in flight.iter_messages([schema.TOPIC_GT_MASK])
+    ]
+    # The object fills a real part of the frame (DESIGN §8: not a 60-px speck).
+    area = max(int((m > 127).sum()) for m in masks)
+    assert area > 2000
+    cmds = [m for _, _, m in flight.iter_messages([schema.TOPIC_CMD_VEL])]
+    assert any(abs(c.linear.y) > 0 for c in cmds)
+
+
+def test_masks_absent_unless_asked(tmp_path: Path) -> None:
+    manifest = build_preset("tiny", 0)
+    entry = manifest.entries[0]
+    params = dict(entry.params)
+    params["capture"] = dict(params["capture"], masks=False)
+    from dataclasses import replace
+
+    plain = replace(manifest, entries=(replace(entry, params=params),))
+    generate_dataset(plain, tmp_path, progress=False)
+    flight = open_flight(tmp_path / entry.path)
+    assert flight.summary.topic(schema.TOPIC_GT_MASK) is None
+
+
+def test_same_seed_same_bytes_across_runs_and_workers(
+    tiny_dataset: tuple[Path, GenerationReport], tmp_path: Path
+) -> None:
+    _, first = tiny_dataset
+    second = generate_dataset(build_preset("tiny", 0), tmp_path, workers=2, progress=False)
+    assert [e.sha256 for e in second.manifest.entries] == [e.sha256 for e in first.manifest.entries]
+    other = build_preset("tiny", 1)
+    assert [e.seed for e in other.entries] != [e.seed for e in first.manifest.entries]
+
+
+def test_resume_skips_present_flights(tiny_dataset: tuple[Path, GenerationReport]) -> None:
+    root, _ = tiny_dataset
+    manifest = load_manifest(root / "manifest.yaml")
+    again = generate_dataset(manifest, root, progress=False)
+    assert again.generated == ()
+    assert len(again.skipped) == len(manifest.entries)
+
+
+def test_split_by_instance() -> None:
+    manifest = build_preset("demo", 0)
+    by_instance: dict[str, set[Split]] = {}
+    for e in manifest.entries:
+        by_instance.setdefault(e.instance, set()).add(e.split)
+    assert all(len(s) == 1 for s in by_instance.values())
+    grids = [e for e in manifest.entries if e.kind is FlightKind.GRID_SCAN]
+    assert all(e.split is Split.TEST for e in grids)
+    for label in ("pen", "box", "circle", "rectangle", "mug"):
+        assert len({e.instance for e in grids if e.label == label}) >= 3
+
+
+def test_paper_preset_counts() -> None:
+    manifest = build_preset("paper", 0)
+    free = [e for e in manifest.entries if e.kind is FlightKind.FREE_FLIGHT]
+    assert sum(e.frames for e in free) == 10_000
+    assert sum(e.frames for e in free if e.split is Split.TRAIN) == 7_000
+    grid = next(e for e in manifest.entries if e.kind is FlightKind.GRID_SCAN)
+    assert grid.frames == 45 * 27
+
+
+def test_spec_checks() -> None:
+    with pytest.raises(ConfigError, match="unknown label 'cup'"):
+        FlightSpec(
+            "x", "cup", 0, 0, FlightKind.FREE_FLIGHT, Split.TRAIN, 0, free=FreeFlightConfig()
+        )
+    with pytest.raises(ConfigError, match="needs `grid`"):
+        FlightSpec("x", "mug", 0, 0, FlightKind.GRID_SCAN, Split.TEST, 0, free=FreeFlightConfig())
+    with pytest.raises(ConfigError, match="step_multiple"):
+        GridScanConfig(step_multiple=0)
+    assert np.isclose(GridScanConfig().half_cells, (22, 13)).all()
