@@ -1,0 +1,237 @@
+"""Controllers: given what the camera sees, where to move next (or stop).
+
+Every controller has the same small protocol: :meth:`Controller.reset` at the start of
+an episode, then :meth:`Controller.act` on each :class:`Observation`, returning a
+:class:`Move` in image steps (Δstep = 10 px in the paper) or ``None`` to stop. The
+episode loop (:mod:`avlogs.replay.engine`) owns the threshold test, the budget, the grid
+edges and revisits, so controllers stay short.
+
+The paper's control law (Eq. 6–7): with ``Sr`` the salient region's centre and ``Ic``
+the image centre, ``D = Sr − Ic`` and ``nSteps = floor(D / Δstep)`` per axis (towards
+zero, so the sign is kept), capped per move; the camera moves by ``nSteps`` steps
+towards the region, which brings it to the image centre.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from typing import Literal, Protocol
+
+import numpy as np
+from numpy.typing import NDArray
+
+from avlogs.errors import ReplayError
+
+__all__ = [
+    "ActiveConfig",
+    "ActiveController",
+    "Controller",
+    "Move",
+    "Observation",
+    "OracleController",
+    "PassiveController",
+    "RandomController",
+]
+
+Cell = tuple[int, int]
+Axes = Literal["xy", "x"]
+
+
+@dataclass(frozen=True, slots=True)
+class Move:
+    """A commanded camera move, in image steps (x right, y down)."""
+
+    steps_x: int
+    steps_y: int
+
+    @property
+    def is_zero(self) -> bool:
+        return self.steps_x == 0 and self.steps_y == 0
+
+
+@dataclass(frozen=True, slots=True, eq=False)
+class Observation:
+    """What a controller sees at one step.
+
+    Attributes:
+        step: 0 at the start cell.
+        cell: Current lattice cell.
+        probabilities: float32 ``(C,)`` of the current view.
+        belief: float ``(C,)`` the episode decides on (fused over views, or the view's).
+        regions: ``(K, 3)`` salient regions ``(x_px, y_px, strength)`` of the view.
+        centre_px: Image centre ``Ic`` (the principal point).
+        step_px: One step in image pixels (10 in the paper).
+        cell_px: Image shift between neighbouring cells, in pixels.
+    """
+
+    step: int
+    cell: Cell
+    probabilities: NDArray[np.float32]
+    belief: NDArray[np.float64]
+    regions: NDArray[np.float64]
+    centre_px: tuple[float, float]
+    step_px: float
+    cell_px: float
+
+
+class Controller(Protocol):
+    """Observation in, move (or stop) out."""
+
+    name: str
+
+    def reset(self, rng: np.random.Generator) -> None:
+        """Start a new episode."""
+        ...
+
+    def act(self, obs: Observation) -> Move | None:
+        """Return the next move, or ``None`` to stop and decide."""
+        ...
+
+
+class PassiveController:
+    """The paper's passive mode: decide at the start cell without moving."""
+
+    name = "passive"
+
+    def reset(self, rng: np.random.Generator) -> None:
+        pass
+
+    def act(self, obs: Observation) -> Move | None:
+        return None
+
+
+def _steps(d_px: float, step_px: float, cap: int) -> int:
+    n = math.trunc(d_px / step_px)  # floor of |D| / Δstep, sign kept
+    return max(-cap, min(cap, n))
+
+
+@dataclass(frozen=True, slots=True)
+class ActiveConfig:
+    """Options of the paper's saliency-driven controller.
+
+    Attributes:
+        axes: ``"xy"`` (the paper) or ``"x"`` (lateral only, as the authors' code).
+        max_steps_per_move: Cap on ``|nSteps|`` per axis and move (authors' code: 10).
+        inhibition_of_return: When the chosen region needs no move (already centred) or
+            was visited, take the next strongest region instead of stopping.
+        ior_radius_px: Regions within this distance (on the lattice plane, in pixels) of
+            a visited target are suppressed.
+    """
+
+    axes: Axes = "xy"
+    max_steps_per_move: int = 10
+    inhibition_of_return: bool = True
+    ior_radius_px: float = 40.0
+
+    def __post_init__(self) -> None:
+        if self.axes not in ("xy", "x"):
+            raise ReplayError(f"axes must be 'xy' or 'x', got {self.axes!r}.")
+        if self.max_steps_per_move < 1:
+            raise ReplayError(f"max_steps_per_move must be >= 1, got {self.max_steps_per_move}.")
+        if self.ior_radius_px < 0:
+            raise ReplayError(f"ior_radius_px must be >= 0, got {self.ior_radius_px}.")
+
+
+class ActiveController:
+    """The paper's law: move the camera centre towards the salient region.
+
+    With inhibition of return, targets are remembered as points of the lattice plane
+    (the region's image offset plus the camera's position, in pixels), so a region
+    already brought to the centre is not chosen again from another cell.
+    """
+
+    name = "active"
+
+    def __init__(self, config: ActiveConfig | None = None) -> None:
+        self.config = config or ActiveConfig()
+        self._targets: list[tuple[float, float]] = []
+
+    def reset(self, rng: np.random.Generator) -> None:
+        self._targets = []
+
+    def act(self, obs: Observation) -> Move | None:
+        cfg = self.config
+        cx, cy = obs.centre_px
+        px, py = obs.cell[0] * obs.cell_px, obs.cell[1] * obs.cell_px
+        for x, y, _ in obs.regions:
+            tx, ty = px + (x - cx), py + (y - cy)  # target on the lattice plane
+            if cfg.inhibition_of_return and any(
+                math.hypot(tx - a, ty - b) <= cfg.ior_radius_px for a, b in self._targets
+            ):
+                continue
+            move = Move(
+                _steps(x - cx, obs.step_px, cfg.max_steps_per_move),
+                _steps(y - cy, obs.step_px, cfg.max_steps_per_move) if cfg.axes == "xy" else 0,
+            )
+            self._targets.append((tx, ty))
+            if move.is_zero and cfg.inhibition_of_return:
+                continue  # centred already: explore the next region
+            return move
+        return None
+
+
+class RandomController:
+    """Random moves: a random direction and step count up to the cap (the baseline)."""
+
+    name = "random"
+
+    def __init__(self, max_steps_per_move: int = 10, axes: Axes = "xy") -> None:
+        if max_steps_per_move < 1:
+            raise ReplayError(f"max_steps_per_move must be >= 1, got {max_steps_per_move}.")
+        self.max_steps_per_move = max_steps_per_move
+        self.axes = axes
+        self._rng = np.random.default_rng(0)
+
+    def reset(self, rng: np.random.Generator) -> None:
+        self._rng = rng
+
+    def act(self, obs: Observation) -> Move | None:
+        cap = self.max_steps_per_move
+        while True:
+            sx = int(self._rng.integers(-cap, cap + 1))
+            sy = int(self._rng.integers(-cap, cap + 1)) if self.axes == "xy" else 0
+            if sx or sy:
+                return Move(sx, sy)
+
+
+@dataclass
+class OracleController:
+    """Moves to the view with the highest true-class probability reachable within the
+    budget (uses the ground truth: an upper bound, not a method).
+
+    Attributes:
+        true_probability: Cell → probability of the true class at that view.
+        budget: Moves allowed; each moves at most ``max_steps_per_move`` steps per axis.
+    """
+
+    true_probability: dict[Cell, float]
+    budget: int
+    max_steps_per_move: int = 10
+    name: str = "oracle"
+    _goal: Cell | None = field(default=None, init=False)
+
+    def reset(self, rng: np.random.Generator) -> None:
+        self._goal = None
+
+    def act(self, obs: Observation) -> Move | None:
+        ratio = obs.cell_px / obs.step_px  # steps per cell
+        if self._goal is None:
+            reach_cells = self.budget * self.max_steps_per_move / ratio
+            cx, cy = obs.cell
+            best = max(
+                (
+                    (p, -abs(c[0] - cx) - abs(c[1] - cy), c)
+                    for c, p in self.true_probability.items()
+                    if max(abs(c[0] - cx), abs(c[1] - cy)) <= reach_cells
+                ),
+                default=None,
+            )
+            self._goal = best[2] if best else obs.cell
+        dx, dy = self._goal[0] - obs.cell[0], self._goal[1] - obs.cell[1]
+        if dx == 0 and dy == 0:
+            return None
+        cap = self.max_steps_per_move
+        sx = max(-cap, min(cap, round(dx * ratio)))
+        sy = max(-cap, min(cap, round(dy * ratio)))
+        return Move(sx, sy)

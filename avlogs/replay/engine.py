@@ -1,0 +1,270 @@
+"""The step loop: a controller flies through the logged views of a grid.
+
+At each step the view at the current cell is perceived (a look-up with the cache), the
+belief is formed (the view's probabilities, or fused over the views visited so far),
+and the episode ends when the belief's top probability reaches the threshold. Otherwise
+the controller's move (in image steps) becomes a lattice move (steps × step_px /
+cell_px, rounded half away from zero), which the off-grid rule resolves:
+
+- ``clamp``: a target outside the lattice is clipped to its edge; a hole goes to the
+  nearest recorded cell (each counted as a clamp);
+- ``stay``: a move off the lattice or onto a hole is not executed (counted as a clamp);
+- ``nearest``: the nearest recorded cell to the target (counted when it differs);
+- ``terminate``: the episode ends (reason ``off_grid``).
+
+An episode also ends when the controller stops (``stop``; for active control: every
+region is already centred or visited), when the move rounds to no cell change
+(``zero_move``), when it lands on a cell already visited (``revisit``), or at the
+budget (``budget``). Undecided episodes still record the forced argmax.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from typing import Literal
+
+import numpy as np
+from numpy.typing import NDArray
+
+from avlogs.errors import ReplayError
+from avlogs.replay.controllers import Controller, Move, Observation
+from avlogs.replay.index import Cell, ViewIndex
+from avlogs.replay.views import ViewSource
+
+__all__ = [
+    "END_REASONS",
+    "Episode",
+    "EpisodeConfig",
+    "Fusion",
+    "OffGridRule",
+    "Step",
+    "fuse",
+    "run_episode",
+]
+
+OffGridRule = Literal["clamp", "stay", "nearest", "terminate"]
+Fusion = Literal["none", "mean", "product"]
+END_REASONS = ("threshold", "stop", "zero_move", "revisit", "budget", "off_grid")
+
+
+@dataclass(frozen=True, slots=True)
+class EpisodeConfig:
+    """How an episode runs.
+
+    Attributes:
+        threshold: Decide when the belief's top probability is >= this, in (0, 1].
+        budget: Largest number of moves.
+        step_px: One image step Δstep in pixels (the paper: 10).
+        off_grid: Rule for moves off the lattice or onto holes (module docstring).
+        fusion: ``none`` (decide on the current view, the paper), ``mean`` or
+            ``product`` (normalised) of the probabilities of all views so far.
+        all_frames_at_start: Fuse all frames logged at the start cell (passive mode's
+            evidence over time when a grid has several frames per cell).
+    """
+
+    threshold: float = 0.9
+    budget: int = 10
+    step_px: float = 10.0
+    off_grid: OffGridRule = "clamp"
+    fusion: Fusion = "none"
+    all_frames_at_start: bool = False
+
+    def __post_init__(self) -> None:
+        if not 0.0 < self.threshold <= 1.0:
+            raise ReplayError(
+                f"Threshold must be in (0, 1], got {self.threshold}; the paper's is 0.9999"
+                " in the authors' code."
+            )
+        if self.budget < 0:
+            raise ReplayError(f"Step budget must be >= 0, got {self.budget}.")
+        if not self.step_px > 0:
+            raise ReplayError(f"step_px must be positive, got {self.step_px}.")
+        if self.off_grid not in ("clamp", "stay", "nearest", "terminate"):
+            raise ReplayError(
+                f"off_grid must be clamp, stay, nearest or terminate; got {self.off_grid!r}."
+            )
+        if self.fusion not in ("none", "mean", "product"):
+            raise ReplayError(f"fusion must be none, mean or product; got {self.fusion!r}.")
+
+
+@dataclass(frozen=True, slots=True, eq=False)
+class Step:
+    """One step of an episode (the view perceived, then the move made from it)."""
+
+    index: int
+    cell: Cell
+    log_time_ns: int
+    probabilities: NDArray[np.float32]
+    belief: NDArray[np.float64]
+    region_px: tuple[float, float] | None
+    requested: Move | None = None
+    executed_cells: tuple[int, int] | None = None
+    clamped: bool = False
+
+
+@dataclass(frozen=True, slots=True, eq=False)
+class Episode:
+    """A finished episode."""
+
+    start: Cell
+    steps: tuple[Step, ...]
+    end_reason: str
+    decided: bool
+    predicted: int
+    final_probability: float
+    clamps: int
+    moves: int
+    path_px: float
+    extra: dict[str, float] = field(default_factory=dict)
+
+
+def fuse(probs: list[NDArray[np.float32]], fusion: Fusion) -> NDArray[np.float64]:
+    """Fuse per-view probabilities into one belief (rows of ``probs`` are views)."""
+    p = np.asarray(probs, dtype=np.float64)
+    if fusion == "none":
+        last: NDArray[np.float64] = p[-1]
+        return last
+    if fusion == "mean":
+        mean: NDArray[np.float64] = p.mean(axis=0)
+        return mean
+    log = np.log(np.clip(p, 1e-12, 1.0)).sum(axis=0)
+    e = np.exp(log - log.max())
+    out: NDArray[np.float64] = e / e.sum()
+    return out
+
+
+def _round_away(x: float) -> int:
+    return int(math.copysign(math.floor(abs(x) + 0.5), x))
+
+
+def _nearest(index: ViewIndex, target: Cell) -> Cell:
+    return min(index.views, key=lambda c: ((c[0] - target[0]) ** 2 + (c[1] - target[1]) ** 2, c))
+
+
+def _resolve(
+    index: ViewIndex, cell: Cell, target: Cell, rule: OffGridRule
+) -> tuple[Cell | None, bool]:
+    """Return (executed cell or None to terminate, clamped?)."""
+    inside = index.in_grid(target)
+    recorded = target in index.views
+    if inside and recorded:
+        return target, False
+    if rule == "terminate":
+        return None, True
+    if rule == "stay":
+        return cell, True
+    if rule == "nearest":
+        return _nearest(index, target), True
+    g = index.grid
+    clipped = (max(-g.half_x, min(g.half_x, target[0])), max(-g.half_y, min(g.half_y, target[1])))
+    if clipped not in index.views:
+        clipped = _nearest(index, clipped)
+    return clipped, True
+
+
+def run_episode(
+    index: ViewIndex,
+    views: ViewSource,
+    controller: Controller,
+    start: Cell,
+    config: EpisodeConfig,
+    rng: np.random.Generator,
+    centre_px: tuple[float, float],
+    cell_px: float,
+) -> Episode:
+    """Run one episode from ``start``; deterministic given ``rng``'s state.
+
+    Args:
+        index: The grid's view index.
+        views: Perception of logged views (cached or live).
+        controller: The policy.
+        start: Start cell (must have a view).
+        config: Threshold, budget, rules.
+        rng: Randomness for the controller (random baseline).
+        centre_px: Image centre ``Ic`` (principal point) in full-frame pixels.
+        cell_px: Image shift between neighbouring cells in pixels (fx * spacing / Z).
+    """
+    if start not in index.views:
+        raise ReplayError(f"Start cell {start} has no logged view in {index.flight_id}.")
+    controller.reset(rng)
+    cell = start
+    visits: dict[Cell, int] = {}
+    seen: list[NDArray[np.float32]] = []
+    steps: list[Step] = []
+    clamps = 0
+    path_px = 0.0
+    reason = "budget"
+    for k in range(config.budget + 1):
+        times = index.views[cell]
+        if k == 0 and config.all_frames_at_start:
+            observed = [views.view(t) for t in times]
+            log_time = times[0]
+        else:
+            n = visits.get(cell, 0)
+            log_time = times[n % len(times)]
+            observed = [views.view(log_time)]
+        visits[cell] = visits.get(cell, 0) + 1
+        seen.extend(v.probabilities for v in observed)
+        vp = observed[-1]
+        fusion = (
+            "mean"
+            if (k == 0 and config.all_frames_at_start and config.fusion == "none")
+            else config.fusion
+        )
+        belief = fuse(seen if fusion != "none" else [vp.probabilities], fusion)
+        region = (float(vp.regions[0, 0]), float(vp.regions[0, 1])) if len(vp.regions) else None
+        step = Step(k, cell, log_time, vp.probabilities, belief, region)
+        if float(belief.max()) >= config.threshold:
+            steps.append(step)
+            reason = "threshold"
+            break
+        if k == config.budget:
+            steps.append(step)
+            reason = "budget"
+            break
+        obs = Observation(
+            k, cell, vp.probabilities, belief, vp.regions, centre_px, config.step_px, cell_px
+        )
+        move = controller.act(obs)
+        if move is None:
+            steps.append(step)
+            reason = "stop"
+            break
+        ratio = config.step_px / cell_px
+        dcell = (_round_away(move.steps_x * ratio), _round_away(move.steps_y * ratio))
+        if dcell == (0, 0):
+            steps.append(Step(k, cell, log_time, vp.probabilities, belief, region, move, (0, 0)))
+            reason = "zero_move"
+            break
+        target = (cell[0] + dcell[0], cell[1] + dcell[1])
+        executed, clamped = _resolve(index, cell, target, config.off_grid)
+        clamps += int(clamped)
+        if executed is None:
+            steps.append(
+                Step(k, cell, log_time, vp.probabilities, belief, region, move, (0, 0), True)
+            )
+            reason = "off_grid"
+            break
+        ex = (executed[0] - cell[0], executed[1] - cell[1])
+        steps.append(Step(k, cell, log_time, vp.probabilities, belief, region, move, ex, clamped))
+        path_px += math.hypot(ex[0], ex[1]) * cell_px
+        if executed in visits and len(index.views[executed]) <= visits[executed]:
+            reason = "revisit"  # every frame there was seen already
+            break
+        cell = executed
+    belief = steps[-1].belief  # a revisited view adds nothing new: decide on what was seen
+    predicted = int(np.argmax(belief))
+    top = float(belief[predicted])
+    moves = sum(1 for s in steps if s.executed_cells not in (None, (0, 0)))
+    return Episode(
+        start=start,
+        steps=tuple(steps),
+        end_reason=reason,
+        decided=top >= config.threshold,
+        predicted=predicted,
+        final_probability=top,
+        clamps=clamps,
+        moves=moves,
+        path_px=path_px,
+    )

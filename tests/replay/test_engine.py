@@ -1,0 +1,248 @@
+"""The control law and the step loop on synthetic perceptions (known geometry).
+
+A synthetic view source places the object at a known point of the lattice plane: at
+cell c the salient region appears at ``Ic + (object − c · cell_px)`` and the true class
+gets a high probability only near the centre, so every move is predictable.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from avlogs.errors import ReplayError
+from avlogs.replay.controllers import (
+    ActiveConfig,
+    ActiveController,
+    Move,
+    Observation,
+    OracleController,
+    PassiveController,
+    RandomController,
+)
+from avlogs.replay.engine import EpisodeConfig, fuse, run_episode
+from avlogs.replay.index import ViewIndex
+from avlogs.replay.views import ViewPerception
+from avlogs.types import GridSpec
+
+CENTRE = (428.0, 240.0)
+CELL_PX = 20.0  # one cell = two 10-px steps
+
+
+def make_index(half_x: int = 6, half_y: int = 4, holes: tuple = (), frames: int = 1) -> ViewIndex:
+    grid = GridSpec((0, 0, -1), (1, 0, 0), (0, 1, 0), 0.04, half_x, half_y, 1.0, frames)
+    views = {}
+    for iy in range(-half_y, half_y + 1):
+        for ix in range(-half_x, half_x + 1):
+            if (ix, iy) not in holes:
+                base = (ix + 100) * 1000 + (iy + 100)
+                views[(ix, iy)] = tuple(base * 10 + k for k in range(frames))
+    return ViewIndex("0" * 64, "synthetic", "mug", grid, views)
+
+
+class SyntheticViews:
+    """Object at plane point ``obj_px``; p(true) high within ``near_px`` of the centre."""
+
+    def __init__(self, obj_px=(0.0, 0.0), near_px=15.0, second=None, p_far=0.5, noise=()):
+        self.obj = obj_px
+        self.near = near_px
+        self.second = second
+        self.p_far = p_far
+        self.noise = noise
+        self.calls = 0
+
+    @staticmethod
+    def cell_of(t: int) -> tuple[int, int]:
+        base = t // 10
+        return base // 1000 - 100, base % 1000 - 100
+
+    def view(self, t: int) -> ViewPerception:
+        self.calls += 1
+        ix, iy = self.cell_of(t)
+        cam = (ix * CELL_PX, iy * CELL_PX)
+        dx, dy = self.obj[0] - cam[0], self.obj[1] - cam[1]
+        p = 0.95 if np.hypot(dx, dy) <= self.near else self.p_far
+        if self.noise:
+            p = self.noise[t % 10]
+        probs = np.array([p, 1 - p], dtype=np.float32)  # classes: mug, pen
+        regions = [(CENTRE[0] + dx, CENTRE[1] + dy, 10.0)]
+        if self.second is not None:
+            regions.append(
+                (CENTRE[0] + self.second[0] - cam[0], CENTRE[1] + self.second[1] - cam[1], 5.0)
+            )
+        return ViewPerception(probs, np.array(regions, dtype=np.float64))
+
+
+def run(start, views=None, controller=None, index=None, **cfg):
+    return run_episode(
+        index or make_index(),
+        views or SyntheticViews(),
+        controller or ActiveController(),
+        start,
+        EpisodeConfig(**cfg),
+        np.random.default_rng(0),
+        CENTRE,
+        CELL_PX,
+    )
+
+
+def test_active_moves_towards_object_and_crosses_threshold():
+    ep = run((4, -2))  # object 80 px left and 40 px down of the camera
+    first = ep.steps[0]
+    assert first.requested == Move(-8, 4)  # D = (-80, 40) px → floor(D / 10 px)
+    assert first.executed_cells == (-4, 2)  # 8 steps of 10 px = 4 cells of 20 px
+    assert ep.end_reason == "threshold" and ep.decided and ep.predicted == 0
+    assert ep.steps[-1].cell == (0, 0)
+    assert ep.moves == 1 and ep.path_px == pytest.approx(np.hypot(80, 40))
+
+
+def test_floor_keeps_sign_and_truncates_towards_zero():
+    obs = Observation(
+        0,
+        (0, 0),
+        np.zeros(2, np.float32),
+        np.zeros(2),
+        np.array([[428 - 19.0, 240 + 29.0, 1]]),
+        CENTRE,
+        10.0,
+        CELL_PX,
+    )
+    assert ActiveController().act(obs) == Move(-1, 2)
+
+
+def test_step_cap_per_move():
+    ep = run((6, 0), controller=ActiveController(ActiveConfig(max_steps_per_move=3)))
+    assert ep.steps[0].requested == Move(-3, 0)  # D = -120 px would be 12 steps
+    assert ep.steps[0].executed_cells == (-2, 0)  # 3 steps = 1.5 cells, rounded away from 0
+
+
+def test_lateral_only():
+    ep = run((3, 2), controller=ActiveController(ActiveConfig(axes="x")))
+    assert all(s.requested is None or s.requested.steps_y == 0 for s in ep.steps)
+
+
+@pytest.mark.parametrize(
+    ("obj", "start", "edge_cell"),
+    [
+        ((400.0, 0.0), (5, 0), (6, 0)),  # right edge
+        ((-400.0, 0.0), (-5, 0), (-6, 0)),  # left edge
+        ((0.0, 300.0), (0, 3), (0, 4)),  # bottom edge
+        ((0.0, -300.0), (0, -3), (0, -4)),  # top edge
+    ],
+)
+def test_clamping_at_each_edge(obj, start, edge_cell):
+    no_ior = ActiveController(ActiveConfig(inhibition_of_return=False))
+    ep = run(start, views=SyntheticViews(obj_px=obj), budget=3, controller=no_ior)
+    assert ep.steps[0].clamped and ep.clamps >= 1
+    assert ep.steps[1].cell == edge_cell
+    assert ep.end_reason == "revisit"  # clamped again onto the same edge cell
+    # With inhibition of return the out-of-reach target is not chased twice.
+    ep = run(start, views=SyntheticViews(obj_px=obj), budget=3)
+    assert ep.steps[1].cell == edge_cell and ep.end_reason == "stop"
+
+
+def test_off_grid_rules_stay_and_terminate():
+    no_ior = ActiveController(ActiveConfig(inhibition_of_return=False))
+    ep = run((5, 0), views=SyntheticViews(obj_px=(400.0, 0.0)), off_grid="stay", controller=no_ior)
+    assert ep.steps[0].executed_cells == (0, 0) and ep.steps[0].clamped
+    assert ep.end_reason == "revisit"
+    ep = run((5, 0), views=SyntheticViews(obj_px=(400.0, 0.0)), off_grid="terminate")
+    assert ep.end_reason == "off_grid" and ep.clamps == 1 and len(ep.steps) == 1
+
+
+def test_hole_goes_to_nearest_recorded_cell():
+    index = make_index(holes=((0, 0),))
+    ep = run((3, 0), index=index, views=SyntheticViews(near_px=25.0))
+    assert ep.steps[0].clamped
+    assert ep.steps[1].cell in {(-1, 0), (1, 0), (0, -1), (0, 1)}
+    ep = run((3, 0), index=index, off_grid="nearest", views=SyntheticViews(near_px=25.0))
+    assert ep.steps[1].cell in {(-1, 0), (1, 0), (0, -1), (0, 1)}
+
+
+def test_budget_ends_undecided_with_forced_argmax():
+    views = SyntheticViews(p_far=0.3)  # never confident: argmax is 'pen' away from the centre
+    ep = run((6, 4), views=views, controller=RandomController(), budget=4, threshold=0.99)
+    assert ep.end_reason in ("budget", "revisit")
+    assert not ep.decided
+    assert len(ep.steps) <= 5
+    assert ep.predicted in (0, 1) and 0 < ep.final_probability < 0.99
+
+
+def test_zero_move_without_inhibition_of_return():
+    # The object is centred but the probability stays low: nothing to move towards.
+    views = SyntheticViews(p_far=0.6, near_px=-1)
+    ep = run(
+        (0, 0), views=views, controller=ActiveController(ActiveConfig(inhibition_of_return=False))
+    )
+    assert ep.end_reason == "zero_move" and ep.moves == 0
+
+
+def test_inhibition_of_return_takes_the_next_region():
+    views = SyntheticViews(p_far=0.6, near_px=-1, second=(100.0, 0.0))
+    ep = run((0, 0), views=views)
+    assert ep.steps[0].requested == Move(10, 0)  # centred region skipped, second chosen
+    assert ep.end_reason == "stop"  # both regions visited: nothing left to explore
+
+
+def test_revisit_stops_an_oscillation():
+    # A region that always appears 30 px to the right moves the camera right forever...
+    class Drifting(SyntheticViews):
+        def view(self, t):
+            v = super().view(t)
+            return ViewPerception(v.probabilities, np.array([[CENTRE[0] + 30, CENTRE[1], 1.0]]))
+
+    ep = run(
+        (0, 0),
+        views=Drifting(p_far=0.5, near_px=-1),
+        controller=ActiveController(ActiveConfig(inhibition_of_return=False)),
+        budget=50,
+    )
+    assert ep.end_reason == "revisit"  # ...until the right edge clamps it onto itself
+    assert len(ep.steps) < 50
+
+
+def test_passive_decides_at_start():
+    ep = run((4, 2), controller=PassiveController())
+    assert ep.moves == 0 and ep.end_reason == "stop" and len(ep.steps) == 1
+    assert ep.predicted == 0 and not ep.decided  # p = 0.5 at the edge
+
+
+def test_passive_fuses_frames_at_start_cell():
+    views = SyntheticViews(noise=(0.2, 0.9, 0.7) + (0.5,) * 7)
+    idx = make_index(frames=3)
+    ep = run(
+        (1, 1), index=idx, views=views, controller=PassiveController(), all_frames_at_start=True
+    )
+    assert views.calls == 3
+    assert ep.steps[0].belief[0] == pytest.approx(0.6, abs=1e-6)  # mean of 0.2, 0.9, 0.7
+
+
+def test_oracle_goes_to_best_view():
+    idx = make_index()
+    views = SyntheticViews(obj_px=(40.0, 20.0), near_px=5.0)
+    truth = {c: float(views.view(ts[0]).probabilities[0]) for c, ts in idx.views.items()}
+    ep = run((-3, -2), index=idx, views=views, controller=OracleController(truth, budget=10))
+    assert ep.steps[-1].cell == (2, 1) and ep.decided
+
+
+@pytest.mark.parametrize("fusion", ["mean", "product"])
+def test_fusion(fusion):
+    probs = [np.array([0.6, 0.4], np.float32), np.array([0.8, 0.2], np.float32)]
+    b = fuse(probs, fusion)
+    assert b.sum() == pytest.approx(1.0)
+    if fusion == "mean":
+        assert b[0] == pytest.approx(0.7)
+    else:
+        assert b[0] == pytest.approx(0.48 / (0.48 + 0.08))
+    assert fuse(probs, "none")[0] == pytest.approx(0.8)
+
+
+@pytest.mark.parametrize("threshold", [0.0, -0.1, 1.5])
+def test_threshold_out_of_range(threshold):
+    with pytest.raises(ReplayError, match=r"Threshold must be in \(0, 1\]"):
+        EpisodeConfig(threshold=threshold)
+
+
+def test_start_without_view():
+    with pytest.raises(ReplayError, match=r"Start cell \(0, 0\) has no logged view"):
+        run((0, 0), index=make_index(holes=((0, 0),)))

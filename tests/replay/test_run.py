@@ -1,0 +1,134 @@
+"""Replays on a real simulated grid with the real perception pipeline and CNN."""
+
+from __future__ import annotations
+
+import json
+from dataclasses import replace
+from pathlib import Path
+
+import pandas as pd
+import pytest
+from mcap.reader import make_reader
+from mcap_ros2.decoder import DecoderFactory as Ros2DecoderFactory
+from rosbags.highlevel import AnyReader
+
+from avlogs.cli.main import main
+from avlogs.errors import ReplayError
+from avlogs.io import make_rosbag2_folder, open_flight, schema
+from avlogs.models import CnnConfig, FastClassifier, build_model
+from avlogs.perception import PerceptionConfig
+from avlogs.replay.engine import EpisodeConfig
+from avlogs.replay.index import build_view_index, index_path, load_or_build_view_index
+from avlogs.replay.run import RESULT_COLUMNS, ReplayConfig, replay, save_episode
+from avlogs.replay.views import ViewPerceiver
+
+CFG = ReplayConfig(
+    mode="active", episode=EpisodeConfig(threshold=0.3, budget=6), episodes_per_grid=12
+)
+
+
+def test_view_index_of_a_real_grid(sim_flights, tmp_path):
+    flight = open_flight(sim_flights["mug-grid"])
+    idx = build_view_index(flight)
+    assert len(idx.views) == 35 and idx.holes == () and idx.duplicates == ()
+    assert all(len(ts) == 2 for ts in idx.views.values())
+    assert idx.unmatched == ()
+    # Saved beside the flight and reloaded while the checksum matches.
+    copy = tmp_path / "grid.mcap"
+    copy.write_bytes(flight.path.read_bytes())
+    first = load_or_build_view_index(open_flight(copy))
+    assert index_path(copy).exists()
+    assert load_or_build_view_index(open_flight(copy)) == first
+
+
+@pytest.mark.parametrize("mode", ["passive", "active", "random", "oracle"])
+def test_cached_and_uncached_tables_are_identical(sim_flights, perceiver, tmp_path, mode):
+    cfg = replace(CFG, mode=mode, episodes_per_grid=4)
+    a, _ = replay([sim_flights["mug-grid"]], perceiver, cfg, cache_dir=tmp_path / "c")
+    b, _ = replay([sim_flights["mug-grid"]], perceiver, replace(cfg, cache=False))
+    pd.testing.assert_frame_equal(a, b)
+    assert list(a.columns) == list(RESULT_COLUMNS) and len(a) == 4
+    assert (a["mode"] == mode).all()
+    if mode == "passive":
+        assert (a["moves"] == 0).all()
+
+
+def test_same_seed_same_table_and_workers(sim_flights, perceiver, tmp_path):
+    flights = [sim_flights["mug-grid"]]
+    one, _ = replay(flights, perceiver, CFG, cache_dir=tmp_path / "c")
+    again, _ = replay(flights, perceiver, CFG, cache_dir=tmp_path / "c")
+    two, _ = replay(flights * 2, perceiver, CFG, cache_dir=tmp_path / "c", workers=2)
+    pd.testing.assert_frame_equal(one, again)
+    pd.testing.assert_frame_equal(two.iloc[::2].reset_index(drop=True), one)
+    other, _ = replay(flights, perceiver, replace(CFG, seed=1), cache_dir=tmp_path / "c")
+    assert not other[["start_ix", "start_iy"]].equals(one[["start_ix", "start_iy"]])
+
+
+def test_saved_episode_is_a_flight(sim_flights, perceiver, tmp_path, capsys):
+    flight = open_flight(sim_flights["mug-grid"])
+    _, grids = replay([flight.path], perceiver, CFG, cache_dir=tmp_path / "c")
+    ep = max(grids[0].episodes, key=lambda e: len(e.steps))
+    path = save_episode(
+        tmp_path / "ep.mcap", flight, build_view_index(flight), ep, perceiver.class_names, CFG, 0
+    )
+    f = open_flight(path)
+    assert f.meta.kind.value == "episode" and f.meta.extra["source_flight"] == "mug-grid"
+    counts = {t.topic: t.count for t in f.summary.topics}
+    assert counts[schema.TOPIC_IMAGE] == len(ep.steps)
+    assert counts[schema.TOPIC_PROBABILITIES] == len(ep.steps)
+    assert counts[schema.TOPIC_DECISION] == 1
+    assert main(["info", str(path)]) == 0
+    assert "kind:          episode" in capsys.readouterr().out
+    # The three readers of the format decode every message.
+    with open(path, "rb") as fh:
+        n = sum(
+            1
+            for _ in make_reader(
+                fh, decoder_factories=[Ros2DecoderFactory()]
+            ).iter_decoded_messages()
+        )
+    assert n == f.summary.message_count
+    with AnyReader([make_rosbag2_folder(path, tmp_path / "bag")]) as r:
+        msgs = [r.deserialize(raw, c.msgtype) for c, _, raw in r.messages()]
+    assert len(msgs) == n
+    (decision,) = [m for t, _, m in f.iter_messages([schema.TOPIC_DECISION])]
+    assert json.loads(decision.data)["end_reason"] == ep.end_reason
+
+
+def test_not_a_grid_scan(sim_flights, perceiver):
+    with pytest.raises(
+        ReplayError, match=r"pen-free\.mcap is not a grid scan \(kind: free-flight\)"
+    ):
+        replay([sim_flights["pen-free"]], perceiver, CFG)
+
+
+def test_model_classes_must_cover_labels(sim_flights):
+    model = build_model(CnnConfig(class_names=("box", "circle")), seed=0)
+    p = ViewPerceiver(FastClassifier(model), PerceptionConfig(), "x")
+    with pytest.raises(
+        ReplayError,
+        match=r"shows a 'mug', which the model does not know; its classes are \['box', 'circle'\]",
+    ):
+        replay([sim_flights["mug-grid"]], p, CFG)
+
+
+def test_no_flights(perceiver):
+    with pytest.raises(ReplayError, match=r"No grid-scan flights to replay"):
+        replay([], perceiver, CFG)
+
+
+def test_start_region_outside_grid(sim_flights, perceiver, tmp_path):
+    cfg = replace(CFG, start_max_px=0.0)
+    table, _ = replay([sim_flights["mug-grid"]], perceiver, cfg, cache_dir=tmp_path / "c")
+    assert (table[["start_ix", "start_iy"]] == 0).all().all()
+
+
+def test_empty_grid_is_refused(sim_flights, tmp_path):
+    flight = open_flight(sim_flights["mug-grid"])
+    from avlogs.types import GridSpec
+
+    far = replace(
+        flight.meta, grid=GridSpec((50.0, 50.0, 50.0), (1, 0, 0), (0, 1, 0), 0.01, 1, 1, 1.0)
+    )
+    with pytest.raises(ReplayError, match=r"No frame of .* fits its grid \(70 frames unmatched"):
+        build_view_index(replace(flight, meta=far))
