@@ -23,6 +23,9 @@ VERBS: Final[dict[str, str]] = {
     "info": "info",
     "simulate": "simulate",
     "data": "data",
+    "train": "train",
+    "eval": "eval",
+    "recover": "recover",
 }
 
 

@@ -105,6 +105,8 @@ class FlightWriter:
             self._file, chunk_size=chunk_size_bytes, compression=_COMPRESSION[compression]
         )
         self._mcap.start(profile=s.PROFILE, library=f"{s.LIBRARY_NAME} {__version__}")
+        # Metadata first, so a file cut short still says what flight it is.
+        self._mcap.add_metadata(s.METADATA_NAME, meta_to_record(meta))
         self._schemas: dict[str, int] = {}
         self._channels: dict[str, tuple[int, str]] = {}
         self._camera_info_written = False
@@ -212,11 +214,10 @@ class FlightWriter:
 
     # -- finishing ---------------------------------------------------------------------
     def close(self) -> Path:
-        """Finish the file (metadata, summary, footer), fsync it and rename it into place."""
+        """Finish the file (summary, footer), fsync it and rename it into place."""
         if self._closed:
             return self.path
         try:
-            self._mcap.add_metadata(s.METADATA_NAME, meta_to_record(self.meta))
             self._mcap.finish()  # type: ignore[no-untyped-call]
             self._file.flush()
             os.fsync(self._file.fileno())

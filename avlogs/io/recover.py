@@ -1,0 +1,298 @@
+"""Salvage a truncated or damaged MCAP file into a valid, indexed one.
+
+Real logs end early (battery, crash, a copy cut short), and an interrupted
+:class:`~avlogs.io.FlightWriter` leaves a ``.partial`` file. :func:`recover` walks the
+file's records from the start without any index (the non-seeking way), keeps every
+schema, channel and metadata record and every message of every complete chunk whose
+CRC holds, skips a chunk that fails its CRC, stops at the first record that runs past
+the end of the file, and rewrites what it found as a new file (atomically) with a
+summary and indexes. The report says how many messages were kept per topic and where
+the damage starts.
+"""
+
+from __future__ import annotations
+
+import os
+import struct
+from collections import Counter
+from dataclasses import dataclass, field
+from io import BytesIO
+from pathlib import Path
+
+from mcap.data_stream import ReadDataStream
+from mcap.exceptions import McapError
+from mcap.opcode import Opcode
+from mcap.records import Channel, Chunk, Header, Message, Metadata, Schema
+from mcap.stream_reader import breakup_chunk
+from mcap.writer import CompressionType, Writer
+
+from avlogs.errors import LogError, LogFormatError
+from avlogs.io import schema as s
+from avlogs.io.writer import DEFAULT_CHUNK_SIZE_BYTES, partial_path
+
+__all__ = ["RecoverReport", "recover"]
+
+_REC = struct.Struct("<BQ")
+_CHUNK_KINDS: dict[type, str] = {Schema: "schema", Channel: "channel", Message: "message"}
+
+
+@dataclass(frozen=True, slots=True)
+class RecoverReport:
+    """What :func:`recover` found and kept.
+
+    Attributes:
+        source: The damaged file.
+        out: The file written.
+        size_bytes: Size of the damaged file.
+        complete: Whether the file ended with a valid footer (nothing was cut).
+        damage_offset: Byte offset of the first damaged or cut record (None if none).
+        damage: What was wrong there.
+        chunks_kept: Complete chunks whose messages were kept.
+        chunks_dropped: Chunks skipped (CRC mismatch, undecodable).
+        messages: Topic → messages kept.
+        metadata: Names of the metadata records kept.
+        lost_messages: Messages of complete chunks whose channel definition was lost.
+    """
+
+    source: Path
+    out: Path
+    size_bytes: int
+    complete: bool
+    damage_offset: int | None
+    damage: str
+    chunks_kept: int
+    chunks_dropped: int
+    messages: dict[str, int] = field(default_factory=dict)
+    metadata: tuple[str, ...] = ()
+    lost_messages: int = 0
+
+    @property
+    def message_count(self) -> int:
+        """Messages kept, all topics."""
+        return sum(self.messages.values())
+
+
+def _stream(data: bytes | memoryview) -> ReadDataStream:
+    return ReadDataStream(BytesIO(bytes(data)))
+
+
+class _Rewriter:
+    """Copies schemas, channels, messages and metadata into a new file, renumbering."""
+
+    def __init__(self, out: Path, header: Header | None) -> None:
+        self.out = out
+        self.partial = partial_path(out)
+        self.file = open(self.partial, "wb")  # noqa: SIM115 - closed in finish()/abort()
+        self.writer = Writer(
+            self.file, chunk_size=DEFAULT_CHUNK_SIZE_BYTES, compression=CompressionType.NONE
+        )
+        profile = header.profile if header else s.PROFILE
+        library = header.library if header else s.LIBRARY_NAME
+        self.writer.start(profile=profile, library=f"{library} (recovered by avlogs)")
+        self.schemas: dict[int, Schema] = {}
+        self.channels: dict[int, Channel] = {}
+        self.schema_ids: dict[int, int] = {}
+        self.channel_ids: dict[int, int] = {}
+        self.counts: Counter[str] = Counter()
+        self.orphans: list[Message] = []  # messages whose channel is not known yet
+
+    def schema(self, rec: Schema) -> None:
+        self.schemas.setdefault(rec.id, rec)
+
+    def channel(self, rec: Channel) -> None:
+        self.channels.setdefault(rec.id, rec)
+
+    def _channel_id(self, old: int) -> int | None:
+        if old in self.channel_ids:
+            return self.channel_ids[old]
+        ch = self.channels.get(old)
+        if ch is None:
+            return None
+        sid = 0
+        if ch.schema_id:
+            sc = self.schemas.get(ch.schema_id)
+            if sc is None:
+                return None
+            if sc.id not in self.schema_ids:
+                self.schema_ids[sc.id] = self.writer.register_schema(sc.name, sc.encoding, sc.data)
+            sid = self.schema_ids[sc.id]
+        new = self.writer.register_channel(ch.topic, ch.message_encoding, sid, dict(ch.metadata))
+        self.channel_ids[old] = new
+        return new
+
+    def message(self, rec: Message) -> bool:
+        cid = self._channel_id(rec.channel_id)
+        if cid is None:
+            self.orphans.append(rec)
+            return False
+        self.writer.add_message(cid, rec.log_time, rec.data, rec.publish_time, rec.sequence)
+        self.counts[self.channels[rec.channel_id].topic] += 1
+        return True
+
+    def metadata(self, rec: Metadata) -> None:
+        self.writer.add_metadata(rec.name, dict(rec.metadata))
+
+    def adopt_orphans(self) -> int:
+        """Write the messages whose channel turned up later; return how many stay lost."""
+        orphans, self.orphans = self.orphans, []
+        for rec in orphans:
+            self.message(rec)
+        lost = len(self.orphans)
+        self.orphans = []
+        return lost
+
+    def finish(self) -> None:
+        self.writer.finish()  # type: ignore[no-untyped-call]
+        self.file.flush()
+        os.fsync(self.file.fileno())
+        self.file.close()
+        os.replace(self.partial, self.out)
+
+    def abort(self) -> None:
+        self.file.close()
+        self.partial.unlink(missing_ok=True)
+
+
+def recover(
+    source: str | os.PathLike[str], out: str | os.PathLike[str], *, validate_crcs: bool = True
+) -> RecoverReport:
+    """Salvage every complete, intact chunk of ``source`` into a valid file at ``out``.
+
+    Raises:
+        LogError: ``source`` cannot be read, or ``out`` is ``source``.
+        LogFormatError: ``source`` is not MCAP, or holds no message at all.
+    """
+    src, dst = Path(source), Path(out)
+    if src.resolve() == dst.resolve():
+        raise LogError(f"--out must differ from the damaged file {src}; choose a new path.")
+    try:
+        with open(src, "rb") as f:
+            size = os.fstat(f.fileno()).st_size
+            if size < len(s.MCAP_MAGIC) or f.read(len(s.MCAP_MAGIC)) != s.MCAP_MAGIC:
+                raise LogFormatError(
+                    f"{src} is not an MCAP file (no MCAP magic at its start); nothing to recover."
+                )
+            f.seek(0)
+            data = f.read()  # one pass; logs are read whole (chunks are copied out anyway)
+    except FileNotFoundError as err:
+        raise LogError(f"{src} does not exist. Check the path.") from err
+    except OSError as err:
+        raise LogError(f"Cannot read {src}: {err.strerror}.") from err
+    return _walk(src, dst, memoryview(data), size, validate_crcs)
+
+
+def _definitions(chunk_body: memoryview) -> list[Schema | Channel]:
+    """Schema and channel records of a chunk, read without its CRC (best effort)."""
+    try:
+        records = breakup_chunk(Chunk.read(_stream(chunk_body)), validate_crc=False)
+    except (McapError, ValueError, EOFError, struct.error):
+        return []
+    return [r for r in records if isinstance(r, Schema | Channel)]
+
+
+def _walk(src: Path, dst: Path, buf: memoryview, size: int, validate_crcs: bool) -> RecoverReport:
+    pos = len(s.MCAP_MAGIC)
+    header: Header | None = None
+    damage_offset: int | None = None
+    damage = ""
+    complete = False
+    in_summary = False
+    kept = dropped = 0
+    metadata: list[str] = []
+    pending: list[tuple[str, object]] = []  # records before the header is known
+    rw: _Rewriter | None = None
+
+    def sink(kind: str, rec: object) -> None:
+        nonlocal rw
+        if rw is None:
+            pending.append((kind, rec))
+            return
+        getattr(rw, kind)(rec)
+
+    try:
+        while True:
+            if pos + _REC.size > size:
+                if not complete:
+                    damage_offset, damage = pos, "the file ends inside a record header"
+                break
+            op, length = _REC.unpack_from(buf, pos)
+            body_start = pos + _REC.size
+            if body_start + length > size:
+                damage_offset = pos
+                damage = (
+                    f"a record (opcode {op:#04x}) of {length} bytes runs past the end of the"
+                    f" file ({size - body_start} bytes left)"
+                )
+                break
+            body = buf[body_start : body_start + length]
+            if op == Opcode.HEADER:
+                header = Header.read(_stream(body))
+                rw = _Rewriter(dst, header)
+                for kind, rec in pending:
+                    getattr(rw, kind)(rec)
+                pending.clear()
+            elif op == Opcode.SCHEMA:
+                sink("schema", Schema.read(_stream(body)))
+            elif op == Opcode.CHANNEL:
+                sink("channel", Channel.read(_stream(body)))
+            elif in_summary:
+                pass
+            elif op == Opcode.MESSAGE:
+                sink("message", Message.read(_stream(body), length))
+            elif op == Opcode.METADATA:
+                rec = Metadata.read(_stream(body))
+                metadata.append(rec.name)
+                sink("metadata", rec)
+            elif op == Opcode.CHUNK:
+                try:
+                    records = breakup_chunk(Chunk.read(_stream(body)), validate_crc=validate_crcs)
+                except (McapError, ValueError, EOFError, struct.error) as err:
+                    dropped += 1
+                    if damage_offset is None:
+                        damage_offset, damage = pos, f"a chunk failed to decode ({err})"
+                    # Its schema and channel records may still be sound: later chunks need them.
+                    for d in _definitions(body):
+                        sink("schema" if isinstance(d, Schema) else "channel", d)
+                else:
+                    kept += 1
+                    for r in records:
+                        what = _CHUNK_KINDS.get(type(r))
+                        if what:
+                            sink(what, r)
+            elif op == Opcode.DATA_END:
+                complete = True  # the summary follows: only its definitions are read
+                in_summary = True
+            elif op == Opcode.FOOTER:
+                break
+            pos = body_start + length
+    except (McapError, ValueError, EOFError, struct.error) as err:
+        damage_offset, damage = pos, f"a record could not be parsed ({err})"
+    if rw is None:
+        rw = _Rewriter(dst, header)
+        for kind, rec in pending:
+            getattr(rw, kind)(rec)
+    lost = rw.adopt_orphans()
+    if not rw.counts:
+        rw.abort()
+        where = f" (damage at byte {damage_offset}: {damage})" if damage_offset is not None else ""
+        raise LogFormatError(
+            f"{src} holds no complete message to recover{where}; its first chunk is cut or damaged."
+        )
+    try:
+        rw.finish()
+    except OSError as err:
+        rw.abort()
+        raise LogError(f"Cannot write {dst}: {err.strerror}.") from err
+    return RecoverReport(
+        source=src,
+        out=dst,
+        size_bytes=size,
+        complete=complete and damage_offset is None,
+        damage_offset=damage_offset,
+        damage=damage,
+        chunks_kept=kept,
+        chunks_dropped=dropped,
+        messages=dict(sorted(rw.counts.items())),
+        metadata=tuple(metadata),
+        lost_messages=lost,
+    )
