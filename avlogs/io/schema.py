@@ -24,6 +24,8 @@ TOPIC_POSE: Final = "/camera/pose"
 TOPIC_CMD_VEL: Final = "/cmd_vel"
 TOPIC_STEP_CMD: Final = "/avlogs/step_cmd"
 TOPIC_GT_MASK: Final = "/camera/gt_mask/compressed"
+TOPIC_TAKEOFF: Final = "/takeoff"
+TOPIC_LAND: Final = "/land"
 # Topics a replayed episode adds (perception outputs and the executed moves).
 TOPIC_STEP_EXEC: Final = "/avlogs/step_exec"
 TOPIC_PROBABILITIES: Final = "/avlogs/probabilities"
@@ -39,6 +41,7 @@ TYPE_VECTOR3_STAMPED: Final = "geometry_msgs/msg/Vector3Stamped"
 TYPE_FLOAT32_MULTI_ARRAY: Final = "std_msgs/msg/Float32MultiArray"
 TYPE_POINT_STAMPED: Final = "geometry_msgs/msg/PointStamped"
 TYPE_STRING: Final = "std_msgs/msg/String"
+TYPE_EMPTY: Final = "std_msgs/msg/Empty"
 
 #: Topic → type of every topic the format defines.
 TOPIC_TYPES: Final[dict[str, str]] = {
@@ -48,6 +51,8 @@ TOPIC_TYPES: Final[dict[str, str]] = {
     TOPIC_CMD_VEL: TYPE_TWIST,
     TOPIC_STEP_CMD: TYPE_VECTOR3_STAMPED,
     TOPIC_GT_MASK: TYPE_COMPRESSED_IMAGE,
+    TOPIC_TAKEOFF: TYPE_EMPTY,
+    TOPIC_LAND: TYPE_EMPTY,
     TOPIC_STEP_EXEC: TYPE_VECTOR3_STAMPED,
     TOPIC_PROBABILITIES: TYPE_FLOAT32_MULTI_ARRAY,
     TOPIC_SALIENT_REGION: TYPE_POINT_STAMPED,

@@ -22,7 +22,7 @@ from avlogs._version import __version__
 from avlogs.errors import LogError
 from avlogs.io import messages as m
 from avlogs.io import schema as s
-from avlogs.io.codec import msgdef, serialize
+from avlogs.io.codec import msgdef, serialize, typestore
 from avlogs.types import FlightMeta, Pose
 
 __all__ = ["DEFAULT_CHUNK_SIZE_BYTES", "FlightWriter", "meta_to_record", "partial_path"]
@@ -206,6 +206,11 @@ class FlightWriter:
         """
         msg = m.build_vector3_stamped(stamp_ns, (steps_x, steps_y, 0.0))
         self.add_message(s.TOPIC_STEP_CMD, s.TYPE_VECTOR3_STAMPED, msg, stamp_ns)
+
+    def add_event(self, topic: str, stamp_ns: int) -> None:
+        """Write a ``std_msgs/msg/Empty`` event (``/takeoff``, ``/land``) at ``stamp_ns``."""
+        msg = typestore().types[s.TYPE_EMPTY]()
+        self.add_message(topic, s.TYPE_EMPTY, msg, stamp_ns)
 
     def add_mask(self, stamp_ns: int, png: bytes) -> None:
         """Write a ground-truth object mask (PNG, 255 = object) for the frame at ``stamp_ns``."""
