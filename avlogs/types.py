@@ -131,6 +131,8 @@ class GridSpec:
     ``u_axis`` is the world direction of image x (right), ``v_axis`` of image y (down),
     and the centre cell ``(0, 0)`` looks straight at the object from ``standoff_m``.
     With the paper's 10-pixel step, ``spacing_m = 10 * standoff_m / fx_px``.
+    ``depth_tolerance_m`` is how far off the plane a view may lie and still be snapped
+    to a cell (real flights drift in depth); 0 means the in-plane snap tolerance.
     """
 
     origin_m: tuple[float, float, float]
@@ -141,8 +143,11 @@ class GridSpec:
     half_y: int
     standoff_m: float
     frames_per_cell: int = 1
+    depth_tolerance_m: float = 0.0
 
     def __post_init__(self) -> None:
+        if self.depth_tolerance_m < 0:
+            raise ConfigError(f"depth_tolerance_m must be >= 0, got {self.depth_tolerance_m}.")
         if not self.spacing_m > 0:
             raise ConfigError(f"Grid spacing must be positive, got {self.spacing_m} m.")
         if self.half_x < 0 or self.half_y < 0:

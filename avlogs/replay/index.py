@@ -140,8 +140,9 @@ def build_view_index(
 
     Args:
         flight: A grid-scan flight (its metadata holds the grid spec).
-        tolerance: Largest distance from a cell centre, in units of the spacing, both in
-            the lattice plane and off it, for a frame to count as that cell's view.
+        tolerance: Largest distance from a cell centre, in units of the spacing, in the
+            lattice plane (and off it, unless the grid's ``depth_tolerance_m`` is larger),
+            for a frame to count as that cell's view.
         flight_sha256: The file's checksum if already known (else it is computed).
 
     Raises:
@@ -167,7 +168,8 @@ def build_view_index(
         d = (np.asarray(frame.pose.position_m) - o) / grid.spacing_m
         a, b, off = float(d @ u), float(d @ v), float(d @ n)
         ix, iy = round(a), round(b)
-        fits = abs(a - ix) <= tolerance and abs(b - iy) <= tolerance and abs(off) <= tolerance
+        depth_ok = abs(off) <= max(tolerance, grid.depth_tolerance_m / grid.spacing_m)
+        fits = abs(a - ix) <= tolerance and abs(b - iy) <= tolerance and depth_ok
         if fits and abs(ix) <= grid.half_x and abs(iy) <= grid.half_y:
             views.setdefault((ix, iy), []).append(frame.log_time_ns)
         else:
