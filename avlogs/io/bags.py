@@ -217,17 +217,29 @@ class _Source:
         """Yield (connection, log time ns, decoded message) for ``conns``, in time order."""
         # rosbags connections and MCAP channels are both known by their integer id.
         by_handle = {c.handle.id if self._reader is not None else c.handle: c for c in conns}
-        if self._reader is not None:
-            handles = [c.handle for c in conns]
-            for conn, t, raw in self._reader.messages(connections=handles):
-                c = by_handle[conn.id]
-                yield c, int(t), self._decode(raw, c.msgtype)
-            return
-        with open(self.path, "rb") as f:
-            for _, channel, message in make_reader(f).iter_messages():
-                found = by_handle.get(channel.id)
-                if found is not None:
-                    yield found, int(message.log_time), self._decode(message.data, found.msgtype)
+        try:
+            if self._reader is not None:
+                handles = [c.handle for c in conns]
+                for conn, t, raw in self._reader.messages(connections=handles):
+                    c = by_handle[conn.id]
+                    yield c, int(t), self._decode(raw, c.msgtype)
+                return
+            with open(self.path, "rb") as f:
+                for _, channel, message in make_reader(f).iter_messages():
+                    found = by_handle.get(channel.id)
+                    if found is not None:
+                        yield (
+                            found,
+                            int(message.log_time),
+                            self._decode(message.data, found.msgtype),
+                        )
+        except LogError:
+            raise
+        except Exception as err:  # rosbags/mcap raise many types on damaged files
+            raise LogFormatError(
+                f"{self.path} is damaged: reading its messages failed ({type(err).__name__}:"
+                f" {err}). If it was cut short, only its complete parts can be saved."
+            ) from err
 
     def _decode(self, raw: bytes, msgtype: str) -> Any:
         try:

@@ -267,6 +267,10 @@ def load_manifest(path: str | os.PathLike[str]) -> Manifest:
         text = source.read_text(encoding="utf-8")
     except OSError as err:
         raise ConfigError(f"Cannot read manifest {source}: {err.strerror}.") from err
+    except UnicodeDecodeError as err:
+        raise ConfigError(
+            f"Manifest {source} is not UTF-8 text (byte {err.start}); expected a YAML file."
+        ) from err
     try:
         data = yaml.safe_load(text)
     except yaml.YAMLError as err:
@@ -283,13 +287,21 @@ def load_manifest(path: str | os.PathLike[str]) -> Manifest:
         )
     entries = tuple(_entry(d, i, source) for i, d in enumerate(flights))
     classes = data.get("classes") or list(DEFAULT_CLASSES)
-    return Manifest(
-        entries=entries,
-        name=str(data.get("name", "")),
-        seed=int(data.get("seed", 0)),
-        root=str(data.get("root", ".")),
-        classes=tuple(str(c) for c in classes),
-    )
+    try:
+        return Manifest(
+            entries=entries,
+            name=str(data.get("name", "")),
+            seed=int(data.get("seed", 0)),
+            root=str(data.get("root", ".")),
+            classes=tuple(str(c) for c in classes),
+        )
+    except (TypeError, ValueError) as err:
+        if isinstance(err, ConfigError):
+            raise
+        raise ConfigError(
+            f"Manifest {source} has a malformed 'seed', 'root' or 'classes' ({err}); see"
+            " data/manifest.yaml for the layout."
+        ) from err
 
 
 def save_manifest(manifest: Manifest, path: str | os.PathLike[str]) -> Path:

@@ -192,7 +192,17 @@ def _translate(err: Exception, path: Path) -> LogFormatError:
     )
 
 
-_READ_ERRORS = (McapError, ValueError, EOFError, OSError, KeyError, IndexError, AssertionError)
+_READ_ERRORS = (
+    McapError,
+    ValueError,
+    EOFError,
+    OSError,
+    KeyError,
+    IndexError,
+    AssertionError,
+    OverflowError,
+    struct.error,
+)
 
 
 def open_flight(path: str | os.PathLike[str], *, validate_crcs: bool = True) -> Flight:

@@ -185,7 +185,7 @@ def _definitions(chunk_body: memoryview) -> list[Schema | Channel]:
     """Schema and channel records of a chunk, read without its CRC (best effort)."""
     try:
         records = breakup_chunk(Chunk.read(_stream(chunk_body)), validate_crc=False)
-    except (McapError, ValueError, EOFError, struct.error):
+    except (McapError, ValueError, EOFError, OverflowError, struct.error):
         return []
     return [r for r in records if isinstance(r, Schema | Channel)]
 
@@ -246,7 +246,7 @@ def _walk(src: Path, dst: Path, buf: memoryview, size: int, validate_crcs: bool)
             elif op == Opcode.CHUNK:
                 try:
                     records = breakup_chunk(Chunk.read(_stream(body)), validate_crc=validate_crcs)
-                except (McapError, ValueError, EOFError, struct.error) as err:
+                except (McapError, ValueError, EOFError, OverflowError, struct.error) as err:
                     dropped += 1
                     if damage_offset is None:
                         damage_offset, damage = pos, f"a chunk failed to decode ({err})"
@@ -265,7 +265,7 @@ def _walk(src: Path, dst: Path, buf: memoryview, size: int, validate_crcs: bool)
             elif op == Opcode.FOOTER:
                 break
             pos = body_start + length
-    except (McapError, ValueError, EOFError, struct.error) as err:
+    except (McapError, ValueError, EOFError, OverflowError, struct.error) as err:
         damage_offset, damage = pos, f"a record could not be parsed ({err})"
     if rw is None:
         rw = _Rewriter(dst, header)
