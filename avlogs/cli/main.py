@@ -26,6 +26,8 @@ VERBS: Final[dict[str, str]] = {
     "train": "train",
     "eval": "eval",
     "recover": "recover",
+    "import": "import_",
+    "grid": "grid",
 }
 
 

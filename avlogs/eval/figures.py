@@ -1,0 +1,130 @@
+"""Figures of training and offline evaluation (the paper's Fig. 8A–C), as PNG files.
+
+matplotlib with the non-interactive Agg backend, imported lazily so importing
+:mod:`avlogs.eval` stays cheap.
+"""
+
+from __future__ import annotations
+
+import os
+from collections.abc import Sequence
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import pandas as pd
+
+from avlogs.errors import EvalError
+from avlogs.eval.metrics import accuracy, row_normalise
+
+__all__ = ["plot_confusion", "plot_training_curves"]
+
+
+def _pyplot() -> Any:
+    import matplotlib
+
+    matplotlib.use("Agg", force=True)
+    import matplotlib.pyplot as plt
+
+    return plt
+
+
+def _save(fig: Any, path: Path) -> None:
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_name(path.name + ".tmp.png")
+    fig.savefig(tmp, dpi=110)
+    os.replace(tmp, path)
+
+
+def plot_training_curves(history: pd.DataFrame, path: str | os.PathLike[str]) -> Path:
+    """Plot accuracy (left, Fig. 8A) and loss (right, Fig. 8B) per epoch, train and val.
+
+    Args:
+        history: One row per epoch with columns ``epoch``, ``train_accuracy``,
+            ``val_accuracy``, ``train_loss``, ``val_loss`` (``metrics.csv``).
+        path: PNG file to write (atomically).
+
+    Returns:
+        The path.
+
+    Raises:
+        EvalError: If a column is missing.
+    """
+    need = ["epoch", "train_accuracy", "val_accuracy", "train_loss", "val_loss"]
+    missing = [c for c in need if c not in history.columns]
+    if missing:
+        raise EvalError(f"Training history lacks columns {missing}; it has {list(history)}.")
+    plt = _pyplot()
+    fig, (ax_acc, ax_loss) = plt.subplots(1, 2, figsize=(10, 4))
+    ep = history["epoch"].to_numpy()
+    for ax, metric, label in ((ax_acc, "accuracy", "Accuracy"), (ax_loss, "loss", "Loss")):
+        ax.plot(ep, history[f"train_{metric}"].to_numpy(), "o-", label="train", ms=3)
+        val = history[f"val_{metric}"].to_numpy(dtype=float)
+        if np.isfinite(val).any():
+            ax.plot(ep, val, "s-", label="validation", ms=3)
+        ax.set_xlabel("epoch")
+        ax.set_ylabel(label if metric == "accuracy" else "cross-entropy (nats)")
+        ax.set_title(label)
+        ax.grid(alpha=0.3)
+        ax.legend()
+    ax_acc.set_ylim(0, 1.02)
+    fig.tight_layout()
+    out = Path(path)
+    _save(fig, out)
+    plt.close(fig)
+    return out
+
+
+def plot_confusion(
+    cm: np.ndarray[Any, Any],
+    class_names: Sequence[str],
+    path: str | os.PathLike[str],
+    *,
+    title: str = "",
+) -> Path:
+    """Plot a confusion matrix as row shares with counts in the cells (Fig. 8C).
+
+    Rows are true classes, columns predicted; colour is the row-normalised share.
+
+    Returns:
+        The path of the written PNG.
+
+    Raises:
+        EvalError: If the matrix is malformed or the names do not match it.
+    """
+    norm = row_normalise(cm)
+    if len(class_names) != norm.shape[0]:
+        raise EvalError(
+            f"{len(class_names)} class names for a {norm.shape[0]}-class confusion matrix."
+        )
+    plt = _pyplot()
+    n = len(class_names)
+    fig, ax = plt.subplots(figsize=(1.2 * n + 2.5, 1.1 * n + 1.8))
+    im = ax.imshow(np.nan_to_num(norm), vmin=0, vmax=1, cmap="Blues")
+    counts = np.asarray(cm)
+    for i in range(n):
+        for j in range(n):
+            share = norm[i, j]
+            text = f"{counts[i, j]}\n{share:.0%}" if np.isfinite(share) else "0"
+            ax.text(
+                j,
+                i,
+                text,
+                ha="center",
+                va="center",
+                fontsize=9,
+                color="white" if np.isfinite(share) and share > 0.5 else "black",
+            )
+    ax.set_xticks(range(n), list(class_names), rotation=30, ha="right")
+    ax.set_yticks(range(n), list(class_names))
+    ax.set_xlabel("predicted")
+    ax.set_ylabel("true")
+    acc = accuracy(cm)
+    head = f"{title} " if title else ""
+    ax.set_title(f"{head}accuracy {acc:.1%} (n={int(counts.sum())})")
+    fig.colorbar(im, ax=ax, fraction=0.046, pad=0.04, label="share of true class")
+    fig.tight_layout()
+    out = Path(path)
+    _save(fig, out)
+    plt.close(fig)
+    return out

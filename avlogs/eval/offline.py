@@ -1,0 +1,224 @@
+"""Offline evaluation: the CNN on held-out frames, without motion (the paper's Fig. 8C).
+
+:func:`evaluate_offline` classifies every frame of a
+:class:`~avlogs.models.dataset.FrameSet` and returns an :class:`OfflineResult` (true and
+predicted indices, probabilities, class names) whose confusion matrix, accuracy with its
+Wilson interval and per-class table come from :mod:`avlogs.eval.metrics`;
+:func:`save_offline` writes them as JSON, CSV and a PNG figure.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import os
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import pandas as pd
+import torch
+from numpy.typing import NDArray
+
+from avlogs.errors import EvalError
+from avlogs.eval.metrics import (
+    accuracy,
+    classification_table,
+    confusion_matrix,
+    row_normalise,
+    wilson_interval,
+)
+from avlogs.models.dataset import FrameSet
+from avlogs.models.network import PaperCnn
+from avlogs.models.train import predict_logits
+
+__all__ = ["OfflineResult", "evaluate_offline", "save_offline"]
+
+
+@dataclass(frozen=True, slots=True, eq=False)
+class OfflineResult:
+    """Per-frame predictions of one model on one set of frames.
+
+    Attributes:
+        class_names: C class names, in index order.
+        y_true: int64 (N,) true class indices.
+        y_pred: int64 (N,) predicted class indices (argmax of ``proba``).
+        proba: float32 (N, C) softmax probabilities.
+        flight_ids: (N,) flight id of each frame.
+        split: Name of the evaluated split (e.g. ``"test"``).
+    """
+
+    class_names: tuple[str, ...]
+    y_true: NDArray[np.int64]
+    y_pred: NDArray[np.int64]
+    proba: NDArray[np.float32]
+    flight_ids: tuple[str, ...]
+    split: str = "test"
+
+    @property
+    def n(self) -> int:
+        """Number of frames evaluated."""
+        return int(self.y_true.shape[0])
+
+    @property
+    def confusion(self) -> NDArray[np.int64]:
+        """Counts (C, C); rows are true classes, columns predicted."""
+        return confusion_matrix(self.y_true, self.y_pred, len(self.class_names))
+
+    @property
+    def accuracy(self) -> float:
+        """Share of frames classified correctly."""
+        return accuracy(self.confusion)
+
+    def accuracy_ci(self) -> tuple[float, float]:
+        """Wilson 95 % interval of the accuracy, treating frames as independent.
+
+        Frames of one flight are correlated, so this interval is too narrow; see
+        DESIGN §8.
+        """
+        return wilson_interval(int(np.trace(self.confusion)), self.n)
+
+    def table(self) -> pd.DataFrame:
+        """Per-class table (support, predicted, correct, precision, recall, f1)."""
+        return classification_table(self.confusion, self.class_names)
+
+    def predictions(self) -> pd.DataFrame:
+        """One row per frame: flight id, true and predicted class, top probability."""
+        names = np.array(self.class_names, dtype=object)
+        return pd.DataFrame(
+            {
+                "flight_id": list(self.flight_ids),
+                "true": names[self.y_true] if self.n else [],
+                "predicted": names[self.y_pred] if self.n else [],
+                "p_max": self.proba.max(axis=1) if self.n else [],
+            }
+        )
+
+    def summary(self) -> dict[str, Any]:
+        """Return JSON-ready aggregates (NaN becomes None)."""
+        low, high = self.accuracy_ci()
+        table = self.table()
+        out: dict[str, Any] = _json_safe(
+            {
+                "mode": "offline",
+                "split": self.split,
+                "n": self.n,
+                "accuracy": self.accuracy,
+                "accuracy_ci95": [low, high],
+                "class_names": list(self.class_names),
+                "confusion": self.confusion.tolist(),
+                "confusion_normalised": row_normalise(self.confusion).tolist(),
+                "orientation": "rows are true classes, columns predicted",
+                "per_class": {
+                    name: {k: table.loc[name, k] for k in table.columns} for name in table.index
+                },
+            }
+        )
+        return out
+
+
+def _json_safe(value: Any) -> Any:
+    if isinstance(value, dict):
+        return {str(k): _json_safe(v) for k, v in value.items()}
+    if isinstance(value, list | tuple):
+        return [_json_safe(v) for v in value]
+    if isinstance(value, np.integer):
+        return int(value)
+    if isinstance(value, float | np.floating):
+        return None if math.isnan(float(value)) else float(value)
+    return value
+
+
+def evaluate_offline(
+    model: PaperCnn,
+    frames: FrameSet,
+    *,
+    split: str = "test",
+    batch_size: int = 64,
+    device: str | torch.device = "cpu",
+) -> OfflineResult:
+    """Classify every frame of ``frames`` with ``model``.
+
+    Args:
+        model: The trained network.
+        frames: Frames at the model's input size, labelled with its class names.
+        split: Name recorded in the result.
+        batch_size: Images per forward pass.
+        device: Where to run.
+
+    Returns:
+        The per-frame predictions.
+
+    Raises:
+        EvalError: If there are no frames, or their classes or size differ from the
+            model's.
+    """
+    cfg = model.config
+    if len(frames) == 0:
+        raise EvalError(
+            f"No frames to evaluate in split {split!r}; check the manifest's splits or pass "
+            "another --split."
+        )
+    if tuple(frames.class_names) != cfg.class_names:
+        raise EvalError(
+            f"Frames are labelled {list(frames.class_names)} but the model predicts "
+            f"{list(cfg.class_names)}; load the frames with the model's config."
+        )
+    c, h, w = cfg.input_shape
+    if tuple(frames.images.shape[1:]) != (h, w, c):
+        raise EvalError(
+            f"Frames have shape {tuple(frames.images.shape)}, the model needs (N, {h}, {w}, "
+            f"{c}); load them with the model's config."
+        )
+    logits = torch.from_numpy(
+        predict_logits(model, frames.images, batch_size=batch_size, device=device)
+    )
+    proba = torch.softmax(logits, dim=1).numpy().astype(np.float32)
+    ids = tuple(frames.flights[i].flight_id for i in frames.flight_index)
+    return OfflineResult(
+        class_names=cfg.class_names,
+        y_true=np.asarray(frames.labels, dtype=np.int64),
+        y_pred=proba.argmax(axis=1).astype(np.int64),
+        proba=proba,
+        flight_ids=ids,
+        split=split,
+    )
+
+
+def save_offline(
+    result: OfflineResult, out_dir: str | os.PathLike[str], *, title: str = ""
+) -> dict[str, Path]:
+    """Write the offline results into ``out_dir``.
+
+    Files: ``offline.json`` (aggregates, :meth:`OfflineResult.summary`),
+    ``confusion.csv`` (counts) and ``confusion_normalised.csv`` (row-normalised), both
+    with true classes as rows; ``per_class.csv``; ``predictions.csv`` (one row per frame);
+    ``confusion.png`` (counts and row shares).
+
+    Returns:
+        The written paths by name.
+    """
+    from avlogs.eval.figures import plot_confusion
+
+    out = Path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    names = list(result.class_names)
+    paths = {
+        "json": out / "offline.json",
+        "confusion": out / "confusion.csv",
+        "confusion_normalised": out / "confusion_normalised.csv",
+        "per_class": out / "per_class.csv",
+        "predictions": out / "predictions.csv",
+        "figure": out / "confusion.png",
+    }
+    idx = pd.Index(names, name="true")
+    pd.DataFrame(result.confusion, index=idx, columns=names).to_csv(paths["confusion"])
+    pd.DataFrame(row_normalise(result.confusion), index=idx, columns=names).to_csv(
+        paths["confusion_normalised"]
+    )
+    result.table().to_csv(paths["per_class"])
+    result.predictions().to_csv(paths["predictions"], index=False)
+    paths["json"].write_text(json.dumps(result.summary(), indent=1))
+    plot_confusion(result.confusion, names, paths["figure"], title=title)
+    return paths

@@ -1,0 +1,135 @@
+"""Episode metrics: checked against scikit-learn and a naive reference, plus properties."""
+
+from __future__ import annotations
+
+import numpy as np
+import pandas as pd
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+from sklearn.metrics import confusion_matrix as sk_confusion
+
+from avlogs.errors import EvalError
+from avlogs.eval.episodes import (
+    cluster_bootstrap,
+    paired_difference,
+    results_confusion,
+    summarise,
+    threshold_sweep,
+)
+
+CLASSES = ("pen", "box", "circle", "rectangle", "mug")
+
+
+def random_table(seed: int, flights: int = 6, per: int = 20) -> pd.DataFrame:
+    rng = np.random.default_rng(seed)
+    rows = []
+    for f in range(flights):
+        label = CLASSES[f % 5]
+        for e in range(per):
+            pred = label if rng.random() < 0.6 else CLASSES[int(rng.integers(5))]
+            rows.append(
+                {
+                    "flight": f"g{f:02d}",
+                    "label": label,
+                    "predicted": pred,
+                    "correct": pred == label,
+                    "decided": bool(rng.random() < 0.5),
+                    "moves": int(rng.integers(0, 6)),
+                    "path_px": float(rng.random() * 100),
+                    "on_recorded": bool(rng.random() < 0.9),
+                    "end_reason": "threshold",
+                    "mode": "active",
+                    "episode": e,
+                }
+            )
+    return pd.DataFrame(rows)
+
+
+@pytest.mark.parametrize("seed", range(5))
+def test_confusion_matches_sklearn(seed):
+    t = random_table(seed)
+    ours = results_confusion(t, CLASSES)
+    ref = sk_confusion(t["label"], t["predicted"], labels=list(CLASSES))
+    assert (ours == ref).all()
+
+
+def naive_bootstrap(t: pd.DataFrame, n_boot: int, seed: int) -> tuple[float, float]:
+    flights = sorted(t["flight"].unique())
+    rng = np.random.default_rng(seed)
+    stats = []
+    for _ in range(n_boot):
+        pick = rng.integers(0, len(flights), len(flights))
+        sample = pd.concat([t[t["flight"] == flights[i]] for i in pick])
+        stats.append(sample["correct"].mean())
+    return float(np.quantile(stats, 0.025)), float(np.quantile(stats, 0.975))
+
+
+@pytest.mark.parametrize("seed", range(3))
+def test_cluster_bootstrap_matches_naive_reference(seed):
+    t = random_table(seed)
+    ours = cluster_bootstrap(t, lambda x: float(x["correct"].mean()), n_boot=200, seed=seed)
+    assert ours == pytest.approx(naive_bootstrap(t, 200, seed))
+
+
+def test_bootstrap_is_wider_than_episode_wilson_when_grids_differ():
+    # Three grids all right, three all wrong: the episodes are 50 % correct, but the
+    # grid-to-grid spread is huge, and the interval must show it.
+    from avlogs.eval.metrics import wilson_interval
+
+    t = random_table(0, flights=6, per=50)
+    t["correct"] = t["flight"].isin(["g00", "g01", "g02"])
+    lo, hi = cluster_bootstrap(t, lambda x: float(x["correct"].mean()), n_boot=500)
+    wlo, whi = wilson_interval(int(t["correct"].sum()), len(t))
+    assert hi - lo > 3 * (whi - wlo)
+
+
+@settings(max_examples=30, deadline=None)
+@given(st.integers(0, 10_000), st.integers(1, 8))
+def test_summary_properties(seed, flights):
+    t = random_table(seed, flights=flights, per=7)
+    s = summarise(t, CLASSES, n_boot=100)
+    assert s.episodes == len(t) and s.flights == flights
+    assert s.accuracy == pytest.approx(t["correct"].mean())
+    assert s.accuracy_ci[0] <= s.accuracy_ci[1]
+    assert 0 <= s.decided_share <= 1 and 0 <= s.fidelity <= 1
+    if flights == 1:
+        assert s.accuracy_ci[0] == s.accuracy_ci[1] == pytest.approx(s.accuracy)
+    assert results_confusion(t, CLASSES).sum() == len(t)
+
+
+def test_paired_difference_with_itself_is_zero():
+    t = random_table(3)
+    d, (lo, hi) = paired_difference(t, t, n_boot=200)
+    assert d == 0 and lo == 0 and hi == 0
+
+
+def test_paired_difference_sign():
+    a = random_table(4)
+    b = a.copy()
+    b["correct"] = False
+    d, (lo, _) = paired_difference(a, b, n_boot=200)
+    assert d == pytest.approx(a["correct"].mean()) and lo > 0
+
+
+def test_sweep_rows_sorted():
+    tables = {0.9: random_table(1), 0.5: random_table(2)}
+    sw = threshold_sweep(tables, CLASSES, n_boot=50)
+    assert sw["threshold"].tolist() == [0.5, 0.9]
+    assert set(sw.columns) >= {"accuracy", "ci_low", "ci_high", "mean_moves"}
+
+
+def test_errors():
+    t = random_table(0)
+    with pytest.raises(EvalError, match=r"lacks the columns \['moves'\]"):
+        summarise(t.drop(columns=["moves"]), CLASSES)
+    with pytest.raises(EvalError, match=r"has no episodes"):
+        summarise(t.iloc[:0], CLASSES)
+    with pytest.raises(
+        EvalError, match=r"classes \['circle', 'mug', 'rectangle'\] that are not in the class list"
+    ):
+        results_confusion(t[t["label"] == "mug"], ("pen", "box"))
+    with pytest.raises(EvalError, match=r"cover different flights"):
+        paired_difference(t, t[t["flight"] != "g00"])
+    with pytest.raises(EvalError, match=r"No replays to sweep"):
+        threshold_sweep({}, CLASSES)

@@ -1,0 +1,62 @@
+"""Offline evaluation on a synthetic frame set: predictions, written files, errors."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from avlogs.errors import EvalError
+from avlogs.eval import evaluate_offline, save_offline
+from avlogs.models import CnnConfig, FlightRef, FrameSet, build_model
+
+CFG = CnnConfig(height_px=30, width_px=40, class_names=("pen", "box", "mug"))
+
+
+def frame_set(n: int = 12, config: CnnConfig = CFG) -> FrameSet:
+    rng = np.random.default_rng(0)
+    c, h, w = config.input_shape
+    flights = (FlightRef("f0", Path("f0.mcap"), "pen"), FlightRef("f1", Path("f1.mcap"), "box"))
+    return FrameSet(
+        images=rng.integers(0, 256, (n, h, w, c), dtype=np.uint8),
+        labels=np.arange(n, dtype=np.int64) % config.num_classes,
+        flight_index=(np.arange(n) % 2).astype(np.int32),
+        flights=flights,
+        class_names=config.class_names,
+        key="k",
+    )
+
+
+def test_evaluate_and_save(tmp_path: Path):
+    fs = frame_set()
+    res = evaluate_offline(build_model(CFG, seed=1), fs)
+    assert res.n == 12 and res.confusion.sum() == 12
+    assert res.accuracy == pytest.approx(float(np.mean(res.y_true == res.y_pred)))
+    np.testing.assert_allclose(res.proba.sum(axis=1), 1.0, rtol=1e-5)
+    assert res.flight_ids[:2] == ("f0", "f1")
+    paths = save_offline(res, tmp_path / "out")
+    assert all(p.is_file() for p in paths.values())
+    summary = json.loads(paths["json"].read_text())
+    assert summary["n"] == 12 and np.array(summary["confusion"]).sum() == 12
+    assert summary["orientation"] == "rows are true classes, columns predicted"
+    cm = pd.read_csv(paths["confusion"], index_col=0)
+    assert list(cm.index) == ["pen", "box", "mug"] and cm.to_numpy().sum() == 12
+    np.testing.assert_array_equal(cm.to_numpy(), res.confusion)
+    per_class = pd.read_csv(paths["per_class"], index_col=0)
+    assert per_class["support"].tolist() == [4, 4, 4]
+    assert len(pd.read_csv(paths["predictions"])) == 12
+
+
+def test_errors():
+    model = build_model(CFG, seed=0)
+    with pytest.raises(EvalError, match="No frames to evaluate in split 'test'"):
+        evaluate_offline(model, frame_set().subset([]))
+    other = CnnConfig(height_px=30, width_px=40, class_names=("a", "b", "c"))
+    with pytest.raises(EvalError, match=r"Frames are labelled \['a', 'b', 'c'\]"):
+        evaluate_offline(model, frame_set(config=other))
+    small = CnnConfig(height_px=31, width_px=40, class_names=CFG.class_names)
+    with pytest.raises(EvalError, match=r"the model needs \(N, 30, 40, 3\)"):
+        evaluate_offline(model, frame_set(config=small))
