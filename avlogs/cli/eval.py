@@ -19,7 +19,13 @@ from typing import Any
 from avlogs.cli.train import make_segmenter, resolve_device, set_threads
 from avlogs.errors import ConfigError, EvalError
 from avlogs.eval import evaluate_offline, save_offline
-from avlogs.models import default_cache_dir, load_checkpoint, load_flight_refs, load_frame_set
+from avlogs.models import (
+    default_cache_dir,
+    load_checkpoint,
+    load_flight_refs,
+    load_frame_set,
+    load_run_config,
+)
 
 
 def add_parser(sub: Any) -> None:
@@ -51,22 +57,6 @@ def add_parser(sub: Any) -> None:
     p.add_argument("--json", action="store_true", help="print offline.json to stdout")
 
 
-def _run_config(run: Path) -> dict[str, Any]:
-    path = run / "config.json"
-    try:
-        data: dict[str, Any] = json.loads(path.read_text(encoding="utf-8"))
-    except OSError as err:
-        raise ConfigError(
-            f"--run {run}: no {path.name} there ({err.strerror}); pass a folder made by "
-            "`avlogs train`."
-        ) from err
-    except ValueError as err:
-        raise ConfigError(f"{path} is not valid JSON ({err}); the run folder is damaged.") from err
-    if "data" not in data or "flights" not in data["data"]:
-        raise ConfigError(f"{path} has no data section; it was not written by `avlogs train`.")
-    return data
-
-
 def run(args: argparse.Namespace) -> int:
     """Evaluate; print the accuracy line (or the JSON)."""
     set_threads(args.threads)
@@ -74,7 +64,7 @@ def run(args: argparse.Namespace) -> int:
     if args.batch_size < 1:
         raise ConfigError(f"--batch-size must be >= 1, got {args.batch_size}.")
     run_dir = Path(args.run)
-    cfg = _run_config(run_dir)
+    cfg = load_run_config(run_dir)
     data = cfg["data"]
     ckpt_path = (
         run_dir / "checkpoints" / args.checkpoint

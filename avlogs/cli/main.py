@@ -28,6 +28,8 @@ VERBS: Final[dict[str, str]] = {
     "recover": "recover",
     "import": "import_",
     "grid": "grid",
+    "replay": "replay",
+    "view": "view",
 }
 
 

@@ -36,6 +36,7 @@ from avlogs.models.train import (
     TrainConfig,
     TrainResult,
     evaluate_frames,
+    load_run_config,
     predict_logits,
     train,
 )
@@ -61,6 +62,7 @@ __all__ = [
     "load_flight_refs",
     "load_frame_set",
     "load_model",
+    "load_run_config",
     "predict_logits",
     "predict_proba",
     "preprocess",

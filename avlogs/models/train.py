@@ -70,6 +70,7 @@ __all__ = [
     "augment_batch",
     "epoch_seed",
     "evaluate_frames",
+    "load_run_config",
     "make_optimizer",
     "predict_logits",
     "to_input",
@@ -376,6 +377,29 @@ def evaluate_frames(
     loss = float(F.cross_entropy(logits, labels).item())
     acc = float((logits.argmax(1) == labels).float().mean().item())
     return loss, acc
+
+
+def load_run_config(run_dir: str | os.PathLike[str]) -> dict[str, Any]:
+    """Read the ``config.json`` that :func:`train` wrote in a run folder.
+
+    Raises:
+        ModelError: No such file, invalid JSON, or not written by ``avlogs train`` (no
+            ``data`` section naming the flights of each split).
+    """
+    run = Path(run_dir)
+    path = run / _RUN_CONFIG
+    try:
+        data: dict[str, Any] = json.loads(path.read_text(encoding="utf-8"))
+    except OSError as err:
+        raise ModelError(
+            f"--run {run}: no {path.name} there ({err.strerror}); pass a folder made by "
+            "`avlogs train`."
+        ) from err
+    except ValueError as err:
+        raise ModelError(f"{path} is not valid JSON ({err}); the run folder is damaged.") from err
+    if not isinstance(data, dict) or "flights" not in data.get("data", {}):
+        raise ModelError(f"{path} has no data section; it was not written by `avlogs train`.")
+    return data
 
 
 def _write_text_atomic(path: Path, text: str) -> None:

@@ -1,9 +1,41 @@
-"""Visualisation: rerun recordings of flights and replayed episodes.
+"""Visualisation: rerun recordings of flights, grid scans and replayed episodes.
 
-rerun is imported lazily here, with an install hint when missing. Not implemented yet:
-lands with the viewer issue.
+:func:`record_flights` writes each flight as one rerun recording (all in one ``.rrd``
+file, or streamed to a spawned viewer): the camera frames passed through as JPEG, the
+recomputed segmentation mask and saliency map as separate toggleable layers, salient
+regions, the image centre and the commanded and executed moves drawn on the image, class
+probabilities with the threshold and the decision as time series, and the 3D scene
+(object, grid lattice, camera trajectory, camera frustum), laid out by a blueprint.
+Entity paths are constants in :mod:`avlogs.viz.entities`; ``docs/viewer.md`` describes
+them. rerun is imported lazily, with an install hint when it is missing.
 """
 
 from __future__ import annotations
 
-__all__: list[str] = []
+from avlogs.viz import entities
+from avlogs.viz._rerun import INSTALL_HINT, import_rerun, rerun_cli
+from avlogs.viz.entities import build_blueprint
+from avlogs.viz.recording import (
+    EPISODE_TOPICS,
+    FlightRecording,
+    ViewConfig,
+    ViewResult,
+    log_flight,
+    record_flights,
+    viewer_available,
+)
+
+__all__ = [
+    "EPISODE_TOPICS",
+    "INSTALL_HINT",
+    "FlightRecording",
+    "ViewConfig",
+    "ViewResult",
+    "build_blueprint",
+    "entities",
+    "import_rerun",
+    "log_flight",
+    "record_flights",
+    "rerun_cli",
+    "viewer_available",
+]

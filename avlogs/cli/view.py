@@ -1,0 +1,81 @@
+"""``avlogs view PATH... --out FILE.rrd``: rerun recordings of flights and episodes."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from typing import Any
+
+from avlogs.io import schema as s
+
+
+def add_parser(sub: Any) -> None:
+    """Register the ``view`` verb."""
+    p = sub.add_parser(
+        "view",
+        help="write flights and replayed episodes as a rerun recording (.rrd) or spawn a viewer",
+        description="Write flights, grid scans and replayed episodes as rerun recordings (one"
+        " per flight, all in one .rrd file): the camera image with the recomputed"
+        " segmentation mask and saliency map as layers, salient regions, image centre,"
+        " commanded and executed moves, class probabilities with the threshold and the"
+        " decision, and the 3D scene (object, grid, camera trajectory and frustum). Open the"
+        " file with `rerun FILE.rrd`.",
+        formatter_class=argparse.ArgumentDefaultsHelpFormatter,
+    )
+    p.add_argument("paths", nargs="+", metavar="PATH", help="flight logs or episodes (.mcap)")
+    p.add_argument("--out", default=None, metavar="FILE.rrd", help="recording file to write")
+    p.add_argument(
+        "--spawn",
+        action="store_true",
+        help="stream to a rerun viewer started here (with --out, falls back to the file when"
+        " no viewer can start; without --out, that is an error)",
+    )
+    p.add_argument(
+        "--no-perception",
+        action="store_true",
+        help="skip recomputing the segmentation mask, saliency map and salient regions",
+    )
+    p.add_argument("--every", type=int, default=1, metavar="N", help="log every N-th frame")
+    p.add_argument(
+        "--decode-scale",
+        type=int,
+        default=4,
+        choices=[1, 2, 4, 8],
+        help="perception decodes frames at 1/scale (maps are upscaled to the frame size)",
+    )
+    p.add_argument("--image-topic", default=s.TOPIC_IMAGE, help="camera frame topic")
+    p.add_argument("--pose-topic", default=s.TOPIC_POSE, help="camera pose topic")
+    p.add_argument("--quiet", action="store_true", help="no progress lines")
+
+
+def run(args: argparse.Namespace) -> int:
+    """Record the flights; print one line per flight and where the recording went."""
+    from avlogs.viz import ViewConfig, record_flights
+
+    config = ViewConfig(
+        perception=not args.no_perception,
+        every=args.every,
+        decode_scale=args.decode_scale,
+        image_topic=args.image_topic,
+        pose_topic=args.pose_topic,
+        spawn=args.spawn,
+    )
+
+    def progress(line: str) -> None:
+        if not args.quiet:
+            print(line, file=sys.stderr)
+
+    def warn(line: str) -> None:
+        print(f"warning: {line}", file=sys.stderr)
+
+    result = record_flights(args.paths, args.out, config, progress=progress, warn=warn)
+    n = len(result.recordings)
+    where = []
+    if result.out is not None:
+        where.append(f"wrote {result.out}")
+    if result.spawned:
+        where.append("streamed to a rerun viewer")
+    if not args.quiet:
+        steps = sum(r.steps for r in result.recordings)
+        print(f"{' and '.join(where)}: {n} recording(s), {steps} steps")
+    return 0

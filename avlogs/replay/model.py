@@ -1,0 +1,67 @@
+"""Join a trained run and the perception pipeline into a :class:`ViewPerceiver`.
+
+The classifier must see views exactly as training saw its frames: decoded at the same
+reduced scale, segmented the same way (or not at all), then resized by the model's own
+preprocessing. :func:`perceiver_from_run` reads the run's ``config.json`` for that and
+keys the perception cache by the checkpoint's sha256. Saliency is computed on the
+segmented view (the paper's choice), with the run's segmentation or, for a run trained
+on raw frames, the HSV background removal.
+"""
+
+from __future__ import annotations
+
+import os
+from pathlib import Path
+
+from avlogs.errors import ReplayError
+from avlogs.io.manifest import file_sha256
+from avlogs.models import FastClassifier, choose_decode_scale, load_checkpoint, load_run_config
+from avlogs.models.checkpoint import checkpoint_paths
+from avlogs.perception import PerceptionConfig, SegmentationConfig
+from avlogs.replay.views import ViewPerceiver
+from avlogs.types import BEBOP2_CAMERA, CameraModel
+
+__all__ = ["perceiver_from_run", "resolve_checkpoint"]
+
+
+def resolve_checkpoint(run_dir: Path, checkpoint: str) -> Path:
+    """``best``/``last`` inside the run, or a checkpoint path."""
+    if checkpoint in ("best", "last"):
+        return run_dir / "checkpoints" / checkpoint
+    return Path(checkpoint)
+
+
+def perceiver_from_run(
+    run_dir: str | os.PathLike[str],
+    *,
+    checkpoint: str = "best",
+    camera: CameraModel = BEBOP2_CAMERA,
+    max_regions: int = 8,
+) -> ViewPerceiver:
+    """Build the perceiver of a trained run (see the module docstring).
+
+    Raises:
+        ModelError: The run or its checkpoint is missing or damaged.
+        ReplayError: The run's segmentation is unknown.
+    """
+    run = Path(run_dir)
+    cfg = load_run_config(run)
+    ckpt = load_checkpoint(resolve_checkpoint(run, checkpoint))
+    seg = str(cfg["data"].get("segmentation", "none"))
+    if seg not in ("none", "hsv", "grabcut"):
+        raise ReplayError(f"Run {run} was trained with unknown segmentation {seg!r}.")
+    perception = PerceptionConfig(
+        segmentation=SegmentationConfig(method="hsv" if seg == "none" else seg),  # type: ignore[arg-type]
+        saliency_input="segmented",
+        classifier_input="raw" if seg == "none" else "segmented",
+    )
+    mc = ckpt.model_config
+    scale = choose_decode_scale((camera.height_px, camera.width_px), (mc.height_px, mc.width_px))
+    weights, _, _ = checkpoint_paths(ckpt.path.with_suffix(""))
+    return ViewPerceiver(
+        FastClassifier(ckpt.build_model()),
+        perception,
+        model_key=file_sha256(weights),
+        decode_scale=scale,
+        max_regions=max_regions,
+    )

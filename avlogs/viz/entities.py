@@ -1,0 +1,132 @@
+"""Entity paths and timelines of an avlogs recording, and the blueprint that lays them out.
+
+Every path is a constant here and nowhere else (``docs/viewer.md`` lists the same
+names). The camera image and everything drawn on it live under the pinhole entity
+:data:`IMAGE`, so the 2D view shows them in pixel coordinates and the 3D view projects
+them into the camera frustum.
+"""
+
+from __future__ import annotations
+
+from typing import Any, Final
+
+__all__ = [
+    "CAMERA",
+    "CENTRE",
+    "DECISION",
+    "ENTITIES",
+    "GRID",
+    "IMAGE",
+    "LOG",
+    "MASK",
+    "OBJECT",
+    "PROBABILITIES",
+    "REGION",
+    "REGIONS",
+    "RGB",
+    "SALIENCY",
+    "STEP_CMD",
+    "STEP_EXEC",
+    "THRESHOLD",
+    "TIMELINE_STEP",
+    "TIMELINE_TIME",
+    "TRAJECTORY",
+    "WORLD",
+    "build_blueprint",
+    "probability_path",
+]
+
+#: Sequence timeline: the frame's index on the image topic (the episode's step).
+TIMELINE_STEP: Final = "step"
+#: Timestamp timeline: the frame's MCAP log time.
+TIMELINE_TIME: Final = "time"
+
+#: World frame (object at the origin, z up).
+WORLD: Final = "world"
+#: The recognised object: a point at the world origin, labelled with the flight's label.
+OBJECT: Final = "world/object"
+#: Grid lattice: every cell position of a grid scan or episode (static).
+GRID: Final = "world/grid"
+#: Camera path over the frames (visited cells for an episode), one static line strip.
+TRAJECTORY: Final = "world/trajectory"
+#: Camera pose per frame (``Transform3D``, camera optical frame: x right, y down, z forward).
+CAMERA: Final = "world/camera"
+#: Pinhole (static intrinsics); the 2D image space of everything below it.
+IMAGE: Final = "world/camera/image"
+#: Camera frame as logged (``EncodedImage``, JPEG passed through).
+RGB: Final = "world/camera/image/rgb"
+#: Segmentation mask recomputed by :func:`avlogs.perception.perceive` (``SegmentationImage``).
+MASK: Final = "world/camera/image/mask"
+#: Saliency map recomputed by perception (colour-mapped ``EncodedImage``, half transparent).
+SALIENCY: Final = "world/camera/image/saliency"
+#: Salient regions recomputed by perception, strongest first (``Points2D`` with radii).
+REGIONS: Final = "world/camera/image/regions"
+#: Salient region the replayed controller used (``Points2D``, from the episode's topic).
+REGION: Final = "world/camera/image/salient_region"
+#: Image centre, where the controller wants the region (static ``Points2D``).
+CENTRE: Final = "world/camera/image/centre"
+#: Commanded move, in pixels of image motion toward the region (``Arrows2D``).
+STEP_CMD: Final = "world/camera/image/step_cmd"
+#: Executed move (cells actually moved, in pixels) (``Arrows2D``).
+STEP_EXEC: Final = "world/camera/image/step_exec"
+#: Root of the class-probability time series (one child per class).
+PROBABILITIES: Final = "probabilities"
+#: Decision threshold (a constant series beside the probabilities).
+THRESHOLD: Final = "probabilities/threshold"
+#: Decision marker on the probability plot (``SeriesPoints``), its text in :data:`LOG`.
+DECISION: Final = "probabilities/decision"
+#: Text log: flight description, decision, and what the recording lacks.
+LOG: Final = "log"
+
+#: Every entity path above (those that appear depend on the flight's topics).
+ENTITIES: Final = (
+    WORLD,
+    OBJECT,
+    GRID,
+    TRAJECTORY,
+    CAMERA,
+    IMAGE,
+    RGB,
+    MASK,
+    SALIENCY,
+    REGIONS,
+    REGION,
+    CENTRE,
+    STEP_CMD,
+    STEP_EXEC,
+    PROBABILITIES,
+    THRESHOLD,
+    DECISION,
+    LOG,
+)
+
+
+def probability_path(class_name: str) -> str:
+    """Return the entity path of one class's probability series."""
+    safe = "".join(c if c.isalnum() or c in "-_" else "_" for c in class_name) or "_"
+    return f"{PROBABILITIES}/{safe}"
+
+
+def build_blueprint(rrb: Any, title: str = "") -> Any:
+    """Build the default layout: camera and text log left, 3D scene and plot right.
+
+    Args:
+        rrb: The ``rerun.blueprint`` module (imported lazily by the caller).
+        title: Name shown on the camera view (e.g. the flight id).
+
+    Returns:
+        A ``rerun.blueprint.Blueprint`` with the step timeline selected.
+    """
+    camera = rrb.Spatial2DView(origin=IMAGE, name=f"camera {title}".strip())
+    scene = rrb.Spatial3DView(origin=WORLD, name="scene")
+    plot = rrb.TimeSeriesView(origin=PROBABILITIES, name="class probabilities")
+    log = rrb.TextLogView(origin=LOG, name="log")
+    return rrb.Blueprint(
+        rrb.Horizontal(
+            rrb.Vertical(camera, log, row_shares=[3, 1]),
+            rrb.Vertical(scene, plot, row_shares=[1, 1]),
+            column_shares=[3, 2],
+        ),
+        rrb.TimePanel(timeline=TIMELINE_STEP),
+        collapse_panels=False,
+    )
