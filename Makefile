@@ -26,7 +26,7 @@ test: $(STAMP) sysdeps
 	$(BIN)/python -m pytest
 
 demo: $(STAMP) sysdeps
-	$(BIN)/avlogs demo
+	$(BIN)/avlogs pipeline --preset demo --out runs/demo --workers 2
 
 bench: $(STAMP) sysdeps
 	$(BIN)/python benchmarks/run_all.py

@@ -12,14 +12,13 @@ from typing import Final
 from avlogs._version import __version__
 from avlogs.errors import AvlogsError
 
-__all__ = ["EXIT_ERROR", "VERBS", "build_parser", "entry", "main"]
+__all__ = ["EXIT_ERROR", "VERBS", "build_parser", "entry", "main", "run_verb"]
 
 #: Exit status for bad input (any :class:`AvlogsError`).
 EXIT_ERROR: Final = 2
 
 #: Verb → module under ``avlogs.cli`` implementing it.
 VERBS: Final[dict[str, str]] = {
-    "demo": "demo",
     "info": "info",
     "simulate": "simulate",
     "data": "data",
@@ -29,6 +28,8 @@ VERBS: Final[dict[str, str]] = {
     "import": "import_",
     "grid": "grid",
     "replay": "replay",
+    "report": "report",
+    "pipeline": "pipeline",
     "view": "view",
 }
 
@@ -56,6 +57,18 @@ def build_parser() -> argparse.ArgumentParser:
     for name in VERBS:
         _verb_module(name).add_parser(sub)
     return parser
+
+
+def run_verb(argv: Sequence[str]) -> None:
+    """Run one verb in-process, as ``avlogs ARGV`` would (for the pipeline).
+
+    Errors propagate as exceptions (an :class:`AvlogsError` for bad input); a non-zero
+    status from the verb raises :class:`AvlogsError` naming the command.
+    """
+    args = build_parser().parse_args(list(argv))
+    status = int(_verb_module(args.verb).run(args))
+    if status != 0:
+        raise AvlogsError(f"`avlogs {' '.join(argv)}` exited with status {status}.")
 
 
 def main(argv: Sequence[str] | None = None) -> int:

@@ -26,7 +26,15 @@ from avlogs.replay.engine import EpisodeConfig
 from avlogs.replay.index import load_or_build_view_index
 from avlogs.replay.model import perceiver_from_run
 from avlogs.replay.results import save_results
-from avlogs.replay.run import MODES, GridReplay, Mode, ReplayConfig, replay, save_episode
+from avlogs.replay.run import (
+    MODES,
+    GridReplay,
+    Mode,
+    ReplayConfig,
+    prepare_caches,
+    replay,
+    save_episode,
+)
 from avlogs.types import FlightKind
 
 
@@ -47,6 +55,9 @@ def add_parser(sub: Any) -> None:
     p.add_argument("--out", required=True, help="results folder")
     p.add_argument("--mode", default="passive,active", help=f"comma list of {list(MODES)}")
     p.add_argument("--threshold", default="0.9", help="decision threshold(s), comma list")
+    p.add_argument(
+        "--sweep", default="", help="extra thresholds for the active mode only (comma list)"
+    )
     p.add_argument("--episodes-per-grid", type=int, default=100)
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--budget", type=int, default=10, help="largest number of moves")
@@ -103,6 +114,9 @@ def run(args: argparse.Namespace) -> int:
         raise ConfigError(f"--mode {args.mode!r}: unknown {bad}; choose from {list(MODES)}.")
     modes = [cast(Mode, m) for m in names]
     thresholds = _floats(args.threshold, "--threshold")
+    sweep = [v for v in _floats(args.sweep, "--sweep") if v not in thresholds]
+    if not thresholds:
+        raise ConfigError("--threshold needs at least one value, e.g. 0.9.")
     run_cfg = load_run_config(args.run)
     flights = (
         [Path(f) for f in args.flights]
@@ -139,15 +153,27 @@ def run(args: argparse.Namespace) -> int:
     tables: list[pd.DataFrame] = []
     configs: list[ReplayConfig] = []
     grids_by_mode: dict[Mode, list[GridReplay]] = {}
-    for mode in modes:
-        for thr in thresholds:
-            cfg = replace(base, mode=mode, episode=replace(base.episode, threshold=thr))
-            configs.append(cfg)
-            if not args.quiet:
-                print(f"replay: {mode} at threshold {thr} on {len(flights)} grids", file=sys.stderr)
-            table, grids = replay(flights, perceiver, cfg, cache_dir=cache, workers=args.workers)
-            tables.append(table)
-            grids_by_mode.setdefault(mode, list(grids))
+    if base.cache:
+        prepare_caches(
+            flights,
+            perceiver,
+            tolerance=base.tolerance,
+            cache_dir=cache,
+            workers=args.workers,
+            progress=None if args.quiet else lambda f: print(f"cached {f}", file=sys.stderr),
+        )
+    plan = [(m, t) for m in modes for t in thresholds]
+    if "active" in modes:
+        plan += [("active", t) for t in sweep]
+    for mode, thr in plan:
+        cfg = replace(base, mode=mode, episode=replace(base.episode, threshold=thr))
+        configs.append(cfg)
+        if not args.quiet:
+            print(f"replay: {mode} at threshold {thr} on {len(flights)} grids", file=sys.stderr)
+        workers = 1 if base.cache else args.workers  # cached replays are look-ups
+        table, grids = replay(flights, perceiver, cfg, cache_dir=cache, workers=workers)
+        tables.append(table)
+        grids_by_mode.setdefault(mode, list(grids))
     results = pd.concat(tables, ignore_index=True)
     config = {
         "avlogs_version": __version__,
@@ -161,6 +187,7 @@ def run(args: argparse.Namespace) -> int:
         "flights": [str(f) for f in flights],
         "modes": modes,
         "thresholds": thresholds,
+        "sweep": sweep,
         "replay": [asdict(c) for c in configs],
     }
     save_results(out, results, config)

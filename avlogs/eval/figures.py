@@ -17,10 +17,11 @@ import pandas as pd
 from avlogs.errors import EvalError
 from avlogs.eval.metrics import accuracy, row_normalise
 
-__all__ = ["plot_confusion", "plot_training_curves"]
+__all__ = ["draw_confusion", "plot_confusion", "plot_training_curves", "pyplot", "save_figure"]
 
 
-def _pyplot() -> Any:
+def pyplot() -> Any:
+    """Return matplotlib.pyplot on the headless Agg backend."""
     import matplotlib
 
     matplotlib.use("Agg", force=True)
@@ -29,7 +30,8 @@ def _pyplot() -> Any:
     return plt
 
 
-def _save(fig: Any, path: Path) -> None:
+def save_figure(fig: Any, path: Path) -> None:
+    """Save a figure as PNG atomically."""
     path.parent.mkdir(parents=True, exist_ok=True)
     tmp = path.with_name(path.name + ".tmp.png")
     fig.savefig(tmp, dpi=110)
@@ -54,7 +56,7 @@ def plot_training_curves(history: pd.DataFrame, path: str | os.PathLike[str]) ->
     missing = [c for c in need if c not in history.columns]
     if missing:
         raise EvalError(f"Training history lacks columns {missing}; it has {list(history)}.")
-    plt = _pyplot()
+    plt = pyplot()
     fig, (ax_acc, ax_loss) = plt.subplots(1, 2, figsize=(10, 4))
     ep = history["epoch"].to_numpy()
     for ax, metric, label in ((ax_acc, "accuracy", "Accuracy"), (ax_loss, "loss", "Loss")):
@@ -70,9 +72,44 @@ def plot_training_curves(history: pd.DataFrame, path: str | os.PathLike[str]) ->
     ax_acc.set_ylim(0, 1.02)
     fig.tight_layout()
     out = Path(path)
-    _save(fig, out)
+    save_figure(fig, out)
     plt.close(fig)
     return out
+
+
+def draw_confusion(
+    ax: Any, cm: np.ndarray[Any, Any], class_names: Sequence[str], *, title: str = ""
+) -> Any:
+    """Draw a confusion matrix on a matplotlib axis (row shares as colour, counts in cells).
+
+    Returns:
+        The image artist (for a colour bar).
+    """
+    norm = row_normalise(cm)
+    n = len(class_names)
+    im = ax.imshow(np.nan_to_num(norm), vmin=0, vmax=1, cmap="Blues")
+    counts = np.asarray(cm)
+    for i in range(n):
+        for j in range(n):
+            share = norm[i, j]
+            text = f"{counts[i, j]}\n{share:.0%}" if np.isfinite(share) else "0"
+            ax.text(
+                j,
+                i,
+                text,
+                ha="center",
+                va="center",
+                fontsize=9,
+                color="white" if np.isfinite(share) and share > 0.5 else "black",
+            )
+    ax.set_xticks(range(n), list(class_names), rotation=30, ha="right")
+    ax.set_yticks(range(n), list(class_names))
+    ax.set_xlabel("predicted")
+    ax.set_ylabel("true")
+    acc = accuracy(cm)
+    head = f"{title} " if title else ""
+    ax.set_title(f"{head}accuracy {acc:.1%} (n={int(counts.sum())})")
+    return im
 
 
 def plot_confusion(
@@ -97,34 +134,13 @@ def plot_confusion(
         raise EvalError(
             f"{len(class_names)} class names for a {norm.shape[0]}-class confusion matrix."
         )
-    plt = _pyplot()
+    plt = pyplot()
     n = len(class_names)
     fig, ax = plt.subplots(figsize=(1.2 * n + 2.5, 1.1 * n + 1.8))
-    im = ax.imshow(np.nan_to_num(norm), vmin=0, vmax=1, cmap="Blues")
-    counts = np.asarray(cm)
-    for i in range(n):
-        for j in range(n):
-            share = norm[i, j]
-            text = f"{counts[i, j]}\n{share:.0%}" if np.isfinite(share) else "0"
-            ax.text(
-                j,
-                i,
-                text,
-                ha="center",
-                va="center",
-                fontsize=9,
-                color="white" if np.isfinite(share) and share > 0.5 else "black",
-            )
-    ax.set_xticks(range(n), list(class_names), rotation=30, ha="right")
-    ax.set_yticks(range(n), list(class_names))
-    ax.set_xlabel("predicted")
-    ax.set_ylabel("true")
-    acc = accuracy(cm)
-    head = f"{title} " if title else ""
-    ax.set_title(f"{head}accuracy {acc:.1%} (n={int(counts.sum())})")
+    im = draw_confusion(ax, cm, class_names, title=title)
     fig.colorbar(im, ax=ax, fraction=0.046, pad=0.04, label="share of true class")
     fig.tight_layout()
     out = Path(path)
-    _save(fig, out)
+    save_figure(fig, out)
     plt.close(fig)
     return out

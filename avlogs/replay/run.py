@@ -52,6 +52,7 @@ __all__ = [
     "ReplayConfig",
     "episode_seed",
     "make_controller",
+    "prepare_caches",
     "replay",
     "replay_grid",
     "save_episode",
@@ -260,6 +261,49 @@ def replay_grid(
             }
         )
     return GridReplay(index.flight_id, tuple(rows), tuple(episodes))
+
+
+def _prepare_one(args: tuple[str, ViewPerceiver, float, str | None]) -> str:
+    path, perceiver, tolerance, cache_dir = args
+    try:
+        import torch
+
+        torch.set_num_threads(1)
+    except ImportError:  # pragma: no cover - torch is a dependency
+        pass
+    flight = open_flight(path)
+    index = load_or_build_view_index(flight, tolerance=tolerance)
+    folder = Path(cache_dir) if cache_dir else flight.path.parent / ".avlogs-cache"
+    load_or_build_table(flight, index, perceiver, folder)
+    return index.flight_id
+
+
+def prepare_caches(
+    flights: Sequence[str | os.PathLike[str]],
+    perceiver: ViewPerceiver,
+    *,
+    tolerance: float = 0.3,
+    cache_dir: Path | None = None,
+    workers: int = 1,
+    progress: Callable[[str], None] | None = None,
+) -> None:
+    """Build the view index and perception cache of every grid, ``workers`` at a time.
+
+    Replays afterwards are look-ups; run this once before many replays of the same grids.
+    """
+    if workers < 1:
+        raise ReplayError(f"workers must be >= 1, got {workers}.")
+    jobs = [(str(p), perceiver, tolerance, str(cache_dir) if cache_dir else None) for p in flights]
+    if workers == 1:
+        for job in jobs:
+            name = _prepare_one(job)
+            if progress:
+                progress(name)
+        return
+    with ProcessPoolExecutor(workers, mp_context=get_context("spawn")) as pool:
+        for name in pool.map(_prepare_one, jobs):
+            if progress:
+                progress(name)
 
 
 def _replay_one(args: tuple[str, ViewPerceiver, ReplayConfig, str | None]) -> GridReplay:

@@ -1,8 +1,27 @@
-"""Reports: HTML/Markdown pages and PNG figures from results tables.
+"""Reports for people: Markdown and self-contained HTML pages with PNG figures.
 
-Not implemented yet: lands with the evaluation and report issue.
+:func:`build_report` turns replay results folders (and the run's offline evaluation)
+into the accuracy table next to the paper's numbers, with intervals that resample
+grids, the confusion matrices of the offline, passive and active modes, the training
+curves, the threshold sweep, the distribution of moves and an example episode strip.
 """
 
 from __future__ import annotations
 
-__all__: list[str] = []
+from avlogs.report.build import PAPER_ACCURACY, build_report, verdict
+from avlogs.report.figures import (
+    plot_confusion_panels,
+    plot_episode_strip,
+    plot_moves,
+    plot_sweep,
+)
+
+__all__ = [
+    "PAPER_ACCURACY",
+    "build_report",
+    "plot_confusion_panels",
+    "plot_episode_strip",
+    "plot_moves",
+    "plot_sweep",
+    "verdict",
+]

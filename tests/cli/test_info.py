@@ -12,7 +12,20 @@ from avlogs.cli.main import main
 def test_help_lists_verbs(capsys):
     assert main([]) == 0
     out = capsys.readouterr().out
-    for verb in ("info", "demo"):
+    for verb in (
+        "info",
+        "simulate",
+        "train",
+        "eval",
+        "replay",
+        "report",
+        "pipeline",
+        "view",
+        "import",
+        "recover",
+        "grid",
+        "data",
+    ):
         assert verb in out
 
 

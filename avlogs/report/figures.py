@@ -1,0 +1,137 @@
+"""Figures of the report: confusion panels, threshold sweep, moves, an episode strip."""
+
+from __future__ import annotations
+
+import os
+from collections.abc import Sequence
+from pathlib import Path
+from typing import Any
+
+import cv2
+import numpy as np
+import pandas as pd
+
+from avlogs.errors import ReportError
+from avlogs.eval.figures import draw_confusion, pyplot, save_figure
+from avlogs.io import decode_image, open_flight, schema
+
+__all__ = ["plot_confusion_panels", "plot_episode_strip", "plot_moves", "plot_sweep"]
+
+
+def plot_confusion_panels(
+    panels: Sequence[tuple[str, np.ndarray[Any, Any]]],
+    class_names: Sequence[str],
+    path: str | os.PathLike[str],
+) -> Path:
+    """Confusion matrices side by side (e.g. offline, passive, active; the paper's
+    Fig. 8C and 10), rows true, columns predicted, colour the row share."""
+    if not panels:
+        raise ReportError("No confusion matrices to draw.")
+    plt = pyplot()
+    n = len(class_names)
+    fig, axes = plt.subplots(1, len(panels), figsize=(len(panels) * (1.1 * n + 1.6), 1.1 * n + 2))
+    axes = np.atleast_1d(axes)
+    im = None
+    for ax, (title, cm) in zip(axes, panels, strict=True):
+        im = draw_confusion(ax, cm, class_names, title=title)
+    fig.colorbar(im, ax=list(axes), fraction=0.02, pad=0.02, label="share of true class")
+    out = Path(path)
+    save_figure(fig, out)
+    plt.close(fig)
+    return out
+
+
+def plot_sweep(
+    sweep: pd.DataFrame, path: str | os.PathLike[str], passive_accuracy: float | None = None
+) -> Path:
+    """Accuracy (with flight-bootstrap CI) and mean moves against the threshold."""
+    plt = pyplot()
+    fig, ax = plt.subplots(figsize=(6.5, 4))
+    thr = sweep["threshold"].to_numpy()
+    acc = sweep["accuracy"].to_numpy()
+    ax.fill_between(thr, sweep["ci_low"], sweep["ci_high"], alpha=0.2, color="C0")
+    ax.plot(thr, acc, "o-", color="C0", label="active accuracy")
+    if passive_accuracy is not None:
+        ax.axhline(passive_accuracy, color="C2", ls="--", label="passive accuracy")
+    ax.set_xlabel("decision threshold")
+    ax.set_ylabel("accuracy")
+    ax.set_ylim(0, 1.02)
+    ax.grid(alpha=0.3)
+    ax2 = ax.twinx()
+    ax2.plot(thr, sweep["mean_moves"], "s:", color="C1", label="mean moves")
+    ax2.set_ylabel("mean moves per episode", color="C1")
+    lines = ax.get_legend_handles_labels()
+    lines2 = ax2.get_legend_handles_labels()
+    ax.legend(lines[0] + lines2[0], lines[1] + lines2[1], loc="lower right")
+    ax.set_title("Speed–accuracy trade-off (active)")
+    fig.tight_layout()
+    out = Path(path)
+    save_figure(fig, out)
+    plt.close(fig)
+    return out
+
+
+def plot_moves(results: pd.DataFrame, path: str | os.PathLike[str]) -> Path:
+    """Histogram of moves per episode, one series per moving mode."""
+    plt = pyplot()
+    fig, ax = plt.subplots(figsize=(6.5, 3.6))
+    top = int(results["moves"].max()) if len(results) else 0
+    bins = np.arange(-0.5, top + 1.5)
+    for mode, group in results.groupby("mode", sort=False):
+        if mode == "passive":
+            continue
+        ax.hist(group["moves"], bins=bins, alpha=0.5, label=str(mode), density=True)
+    ax.set_xlabel("moves in the episode")
+    ax.set_ylabel("share of episodes")
+    ax.legend()
+    ax.grid(alpha=0.3)
+    ax.set_title("Distribution of moves")
+    fig.tight_layout()
+    out = Path(path)
+    save_figure(fig, out)
+    plt.close(fig)
+    return out
+
+
+def plot_episode_strip(
+    episode_path: str | os.PathLike[str], path: str | os.PathLike[str], max_steps: int = 6
+) -> Path:
+    """The views of one saved episode in a row, the salient region circled, the move as
+    an arrow and the top probability written (like the paper's Fig. 9)."""
+    flight = open_flight(episode_path)
+    regions = {t: m.point for _, t, m in flight.iter_messages([schema.TOPIC_SALIENT_REGION])}
+    steps = {t: m.vector for _, t, m in flight.iter_messages([schema.TOPIC_STEP_CMD])}
+    probs = {
+        t: (m.layout.dim[0].label.split(","), np.asarray(m.data))
+        for _, t, m in flight.iter_messages([schema.TOPIC_PROBABILITIES])
+    }
+    tiles: list[np.ndarray[Any, Any]] = []
+    for frame in flight.iter_frames(decode=False):
+        if len(tiles) >= max_steps:
+            break
+        img = decode_image(frame.data, scale=2).copy()
+        t = frame.log_time_ns
+        if t in regions:
+            p = regions[t]
+            cv2.circle(img, (round(p.x / 2), round(p.y / 2)), 28, (0, 255, 255), 2)
+        if t in steps:
+            v = steps[t]
+            c = (img.shape[1] // 2, img.shape[0] // 2)
+            tip = (round(c[0] + v.x * 5), round(c[1] + v.y * 5))  # 10 px steps at 1/2 scale
+            cv2.arrowedLine(img, c, tip, (0, 0, 255), 2, tipLength=0.2)
+        if t in probs:
+            names, values = probs[t]
+            k = int(np.argmax(values))
+            text = f"step {len(tiles)}: {names[k]} {values[k]:.2f}"
+            cv2.putText(img, text, (8, 22), cv2.FONT_HERSHEY_SIMPLEX, 0.6, (0, 0, 0), 3)
+            cv2.putText(img, text, (8, 22), cv2.FONT_HERSHEY_SIMPLEX, 0.6, (255, 255, 255), 1)
+        tiles.append(img)
+    if not tiles:
+        raise ReportError(f"Episode {episode_path} has no frames to draw.")
+    strip = np.concatenate(tiles, axis=1)
+    out = Path(path)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    tmp = out.with_name(out.name + ".tmp.png")
+    cv2.imwrite(str(tmp), strip)
+    os.replace(tmp, out)
+    return out
