@@ -41,14 +41,15 @@ def load_results(folder: str | os.PathLike[str]) -> tuple[pd.DataFrame, dict[str
         ReplayError: Missing or damaged files, or a table without the result columns.
     """
     f = Path(folder)
+    missing = [n for n in (RESULTS_FILE, CONFIG_FILE) if not (f / n).is_file()]
+    if missing:
+        raise ReplayError(
+            f"{f} is not a replay results folder ({', '.join(missing)} missing); pass a"
+            " folder written by `avlogs replay --out`."
+        )
     try:
         table = pd.read_parquet(f / RESULTS_FILE)
         config: dict[str, Any] = json.loads((f / CONFIG_FILE).read_text())
-    except FileNotFoundError as err:
-        raise ReplayError(
-            f"{f} is not a replay results folder ({Path(err.filename).name} missing); pass a"
-            " folder written by `avlogs replay --out`."
-        ) from err
     except (OSError, ValueError) as err:
         raise ReplayError(f"Results in {f} are damaged ({type(err).__name__}: {err}).") from err
     missing = [c for c in RESULT_COLUMNS if c not in table.columns]

@@ -1,0 +1,115 @@
+"""The pipeline on ``tiny`` end to end, its resume, and the replay/report CLIs' errors."""
+
+from __future__ import annotations
+
+import json
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pandas as pd
+import pytest
+
+from avlogs.cli.main import main
+
+RERUN = Path(sys.executable).with_name("rerun")
+
+
+@pytest.fixture(scope="module")
+def tiny_pipeline(tmp_path_factory) -> Path:
+    out = tmp_path_factory.mktemp("pipe") / "tiny"
+    assert (
+        main(["pipeline", "--preset", "tiny", "--out", str(out), "--workers", "1", "--quiet"]) == 0
+    )
+    return out
+
+
+def test_pipeline_outputs(tiny_pipeline: Path):
+    report = tiny_pipeline / "report"
+    for name in ("report.html", "report.md", "summary.json", "confusions.png", "curves.png"):
+        assert (report / name).exists(), name
+    summary = json.loads((report / "summary.json").read_text())
+    modes = [r["mode"] for r in summary["accuracy"]]
+    assert modes == ["offline", "passive", "active", "random", "oracle"]
+    assert summary["sweep"] and len(summary["sweep"]) == 3  # 0.5, 0.7 and the main 0.9
+    html = (report / "report.html").read_text()
+    assert "data:image/png;base64," in html and "<table>" in html  # self-contained
+    table = pd.read_parquet(tiny_pipeline / "replay" / "results.parquet")
+    assert set(table["mode"]) == {"passive", "active", "random", "oracle"}
+    config = json.loads((tiny_pipeline / "replay" / "config.json").read_text())
+    assert config["sweep"] == [0.5, 0.7] and config["thresholds"] == [0.9]
+    rrd = report / "episodes.rrd"
+    res = subprocess.run([str(RERUN), "rrd", "verify", str(rrd)], capture_output=True, check=False)
+    assert res.returncode == 0, res.stderr
+
+
+def test_pipeline_resumes(tiny_pipeline: Path, capsys):
+    # A finished pipeline skips everything.
+    assert (
+        main(["pipeline", "--preset", "tiny", "--out", str(tiny_pipeline), "--workers", "1"]) == 0
+    )
+    err = capsys.readouterr().err
+    assert err.count("done already (skipped)") == 6
+    # Lose the replay's outputs (as if it was killed): only replay and what follows rerun.
+    shutil.rmtree(tiny_pipeline / "replay")
+    (tiny_pipeline / ".stages" / "report.json").unlink()
+    assert (
+        main(["pipeline", "--preset", "tiny", "--out", str(tiny_pipeline), "--workers", "1"]) == 0
+    )
+    err = capsys.readouterr().err
+    assert "simulate: done already" in err and "train: done already" in err
+    assert "replay: running" in err and "report: running" in err
+
+
+def _err(capsys) -> str:
+    err = capsys.readouterr().err
+    assert err.startswith("error: ") and "Traceback" not in err
+    return err
+
+
+def test_replay_cli_errors(tiny_pipeline: Path, tmp_path: Path, capsys):
+    run = str(tiny_pipeline / "run")
+    base = ["replay", "--run", run, "--out", str(tmp_path / "r"), "--quiet"]
+    assert main([*base, "--mode", "active,flying"]) == 2
+    assert "unknown ['flying']" in _err(capsys)
+    assert main([*base, "--threshold", "1.5"]) == 2
+    assert "Threshold must be in (0, 1], got 1.5" in _err(capsys)
+    assert main([*base, "--threshold", "high"]) == 2
+    assert "--threshold must be numbers" in _err(capsys)
+    free = next((tiny_pipeline / "data" / "free").glob("*.mcap"))
+    assert main([*base, "--flights", str(free)]) == 2
+    assert "is not a grid scan (kind: free-flight)" in _err(capsys)
+    assert main(["replay", "--run", str(tmp_path), "--out", str(tmp_path / "r")]) == 2
+    assert "no config.json there" in _err(capsys)
+
+
+def test_report_cli_errors(tiny_pipeline: Path, tmp_path: Path, capsys):
+    assert main(["report", str(tmp_path), "--out", str(tmp_path / "rep")]) == 2
+    assert "is not a replay results folder" in _err(capsys)
+    other = tmp_path / "other"
+    shutil.copytree(
+        tiny_pipeline / "replay", other, ignore=shutil.ignore_patterns("cache", "episodes")
+    )
+    cfg = json.loads((other / "config.json").read_text())
+    cfg["class_names"] = ["box", "circle"]
+    (other / "config.json").write_text(json.dumps(cfg))
+    args = ["report", str(tiny_pipeline / "replay"), str(other), "--out", str(tmp_path / "rep")]
+    assert main(args) == 2
+    assert "use classes ['box', 'circle']" in _err(capsys)
+
+
+def test_walkthrough_notebook_runs_headless(tiny_pipeline: Path, tmp_path: Path, monkeypatch):
+    import nbformat
+    from nbclient import NotebookClient
+
+    nb_path = Path(__file__).resolve().parents[2] / "notebooks" / "walkthrough.ipynb"
+    nb = nbformat.read(nb_path, as_version=4)
+    monkeypatch.setenv("AVLOGS_PIPELINE", str(tiny_pipeline))
+    client = NotebookClient(
+        nb, timeout=300, kernel_name="python3", resources={"metadata": {"path": str(tmp_path)}}
+    )
+    client.execute()
+    outputs = [o for c in nb.cells if c.cell_type == "code" for o in c.get("outputs", [])]
+    assert not [o for o in outputs if o.get("output_type") == "error"]
+    assert (tmp_path / "confusion_active.png").exists()
