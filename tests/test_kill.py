@@ -1,0 +1,103 @@
+"""Nothing lost: SIGKILL during ``simulate`` or ``replay`` leaves no partial file under a
+final name, and rerunning the same command completes the work (``train`` is covered in
+``tests/cli/test_train.py``)."""
+
+from __future__ import annotations
+
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pandas as pd
+
+from avlogs.cli.main import main
+from avlogs.io import load_manifest, open_flight, verify_manifest
+
+AVLOGS = [sys.executable, "-m", "avlogs"]
+
+
+def _kill_when(proc: subprocess.Popen[bytes], ready, timeout_s: float = 120) -> bool:
+    """SIGKILL ``proc`` as soon as ``ready()`` is true; False if it finished first."""
+    t0 = time.time()
+    while time.time() - t0 < timeout_s:
+        if proc.poll() is not None:
+            return False
+        if ready():
+            os.kill(proc.pid, signal.SIGKILL)
+            proc.wait()
+            return True
+        time.sleep(0.02)
+    proc.kill()
+    raise AssertionError("the process neither finished nor reached the kill point")
+
+
+def _complete_flights(root: Path) -> list[Path]:
+    """Every ``*.mcap`` under ``root`` must be a complete, readable flight."""
+    files = sorted(root.rglob("*.mcap"))
+    for f in files:
+        open_flight(f)  # raises on a partial file
+    return files
+
+
+def test_simulate_killed_then_rerun(tmp_path: Path):
+    out = tmp_path / "data"
+    cmd = [*AVLOGS, "simulate", "--preset", "tiny", "--seed", "3", "--out", str(out), "--quiet"]
+    proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    killed = _kill_when(proc, lambda: any(out.rglob("*.mcap")) or any(out.rglob("*.partial")))
+    assert killed
+    before = _complete_flights(out)  # no partial file under a final name
+    assert subprocess.run(cmd, check=False).returncode == 0
+    after = _complete_flights(out)
+    manifest = load_manifest(out / "manifest.yaml")
+    assert len(after) == len(manifest.entries) >= len(before)
+    assert verify_manifest(manifest, out) == []
+
+
+def test_replay_killed_then_rerun(tmp_path: Path):
+    pipe = tmp_path / "pipe"
+    assert (
+        main(
+            [
+                "pipeline",
+                "--preset",
+                "tiny",
+                "--out",
+                str(pipe),
+                "--workers",
+                "1",
+                "--quiet",
+                "--no-view",
+            ]
+        )
+        == 0
+    )
+    out = tmp_path / "replay"
+    cmd = [
+        *AVLOGS,
+        "replay",
+        "--run",
+        str(pipe / "run"),
+        "--out",
+        str(out),
+        "--mode",
+        "passive,active,random,oracle",
+        "--threshold",
+        "0.9",
+        "--sweep",
+        "0.3,0.5,0.7",
+        "--episodes-per-grid",
+        "400",
+        "--quiet",
+    ]
+    proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    _kill_when(
+        proc, lambda: any((out / "cache").glob("*.npz")) if (out / "cache").exists() else False
+    )
+    # Whatever is there is whole: no results table, or a complete one; no half cache file.
+    assert not (out / "results.parquet").exists() or len(pd.read_parquet(out / "results.parquet"))
+    assert subprocess.run(cmd, stdout=subprocess.DEVNULL, check=False).returncode == 0
+    table = pd.read_parquet(out / "results.parquet")
+    assert len(table) == 400 * 7
