@@ -67,7 +67,11 @@ def add_parser(sub: Any) -> None:
     p.add_argument("--axes", default="xy", choices=["xy", "x"])
     p.add_argument("--max-steps-per-move", type=int, default=10)
     p.add_argument("--no-ior", action="store_true", help="no inhibition of return")
-    p.add_argument("--all-frames-at-start", action="store_true", help="fuse a cell's frames")
+    p.add_argument(
+        "--first-frame-only",
+        action="store_true",
+        help="decide at the start cell on its first frame, not on all its frames fused",
+    )
     p.add_argument("--start-max-px", type=float, default=None, help="start cells near centre")
     p.add_argument("--tolerance", type=float, default=0.3, help="view snap (spacings)")
     p.add_argument("--no-cache", action="store_true", help="perceive every step (slow)")
@@ -137,7 +141,7 @@ def run(args: argparse.Namespace) -> int:
             step_px=args.step_px,
             off_grid=args.off_grid,
             fusion=args.fusion,
-            all_frames_at_start=args.all_frames_at_start,
+            all_frames_at_start=not args.first_frame_only,
         ),
         active=ActiveConfig(
             axes=args.axes,

@@ -59,8 +59,9 @@ class EpisodeConfig:
         off_grid: Rule for moves off the lattice or onto holes (module docstring).
         fusion: ``none`` (decide on the current view, the paper), ``mean`` or
             ``product`` (normalised) of the probabilities of all views so far.
-        all_frames_at_start: Fuse all frames logged at the start cell (passive mode's
-            evidence over time when a grid has several frames per cell).
+        all_frames_at_start: Fuse (mean) all frames logged at the start cell: the passive
+            mode's evidence over time when a grid has several frames per cell (every mode
+            sees the same start).
     """
 
     threshold: float = 0.9
@@ -68,7 +69,7 @@ class EpisodeConfig:
     step_px: float = 10.0
     off_grid: OffGridRule = "clamp"
     fusion: Fusion = "none"
-    all_frames_at_start: bool = False
+    all_frames_at_start: bool = True
 
     def __post_init__(self) -> None:
         if not 0.0 < self.threshold <= 1.0:
