@@ -150,3 +150,49 @@ def test_mutated_manifests(tmp_path: Path, ops) -> None:
     path.write_bytes(mutate(MANIFEST.encode(), ops))
     with contextlib.suppress(AvlogsError):
         verify_manifest(load_manifest(path), tmp_path)
+
+
+@pytest.fixture(scope="module")
+def seed_checkpoint(tmp_path_factory) -> Path:
+    from avlogs.models import CnnConfig, build_model
+    from avlogs.models.checkpoint import save_checkpoint
+
+    folder = tmp_path_factory.mktemp("fuzzckpt")
+    model = build_model(CnnConfig(height_px=24, width_px=40, class_names=("a", "b")), seed=0)
+    save_checkpoint(folder / "best", model, meta={"epoch": 1})
+    return folder
+
+
+@FUZZ
+@given(
+    which=st.sampled_from(["best.json", "best.safetensors"]),
+    ops=st.lists(mutation, min_size=1, max_size=3),
+)
+def test_mutated_checkpoints(seed_checkpoint: Path, tmp_path: Path, which: str, ops) -> None:
+    from avlogs.models import load_checkpoint
+
+    for name in ("best.json", "best.safetensors"):
+        data = (seed_checkpoint / name).read_bytes()
+        (tmp_path / name).write_bytes(mutate(data, ops) if name == which else data)
+    with contextlib.suppress(AvlogsError):
+        load_checkpoint(tmp_path / "best").build_model()
+
+
+@FUZZ
+@given(text=st.text(max_size=300), ops=st.lists(mutation, min_size=1, max_size=3))
+def test_mutated_configs(tmp_path: Path, text: str, ops) -> None:
+    """Run configs, results configs and perception configs, mutated or random."""
+    from avlogs.models import load_run_config
+    from avlogs.perception import PerceptionConfig
+    from avlogs.replay.results import load_results
+
+    good = PerceptionConfig().to_json()
+    for payload in (text, mutate(good.encode(), ops).decode("utf-8", "replace")):
+        with contextlib.suppress(AvlogsError):
+            PerceptionConfig.from_json(payload)
+        (tmp_path / "config.json").write_text(payload)
+        with contextlib.suppress(AvlogsError):
+            load_run_config(tmp_path)
+        (tmp_path / "results.parquet").write_bytes(payload.encode())
+        with contextlib.suppress(AvlogsError):
+            load_results(tmp_path)
