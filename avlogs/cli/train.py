@@ -105,7 +105,7 @@ def add_parser(sub: Any) -> None:
     )
     p.add_argument(
         "--segment",
-        choices=["none", "hsv", "grabcut"],
+        choices=["none", "border", "hsv", "grabcut"],
         default=None,
         help="segment frames before training with avlogs.perception (none: raw frames)",
     )

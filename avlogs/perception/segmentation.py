@@ -1,11 +1,23 @@
 """Background removal: keep the object, zero the floor and clutter.
 
 The paper segmented its frames "using OpenCV built-in functions" before the CNN and the
-saliency map. Two OpenCV methods are offered, both run at a reduced working scale and
-upsample the mask: ``"hsv"`` (saturation/value/hue thresholds, then morphology, then the
-connected component chosen by a centre prior, holes filled; a few ms at 856x480) and
-``"grabcut"`` (GrabCut initialised from a centred rectangle; tens of ms). ``"none"``
-passes the image through with an all-true mask.
+saliency map. Three OpenCV methods are offered, all run at a reduced working scale and
+upsample the mask; each foreground is cleaned by morphology, reduced to the connected
+component chosen by a centre prior, and its holes filled:
+
+* ``"border"`` (the default): a background colour model learnt from the image border.
+  Hue-saturation histograms of a thin strip along each side are back-projected, and a
+  pixel is foreground where its colour is not common on at least two sides (the object
+  is rarely at the border, and when cut by the frame, by one side only; the table, walls
+  and clutter are). Components cut by the frame edge are down-weighted in the centre
+  rule. About 3 ms per 856x480 frame (mostly the resizes) and under 1 ms on the 214x120
+  1/4-scale decode that training and replay segment. It fails where the object's colour
+  is also the floor's, or where the object covers most of the frame.
+* ``"hsv"``: saturation/value/hue thresholds; fine on a grey floor, but it keeps wooden
+  tables and saturated walls.
+* ``"grabcut"``: GrabCut initialised from a centred rectangle; good, but tens of ms.
+
+``"none"`` passes the image through with an all-true mask.
 """
 
 from __future__ import annotations
@@ -30,7 +42,11 @@ __all__ = [
 ]
 
 #: Background-removal algorithms.
-SegmentationMethod = Literal["none", "hsv", "grabcut"]
+SegmentationMethod = Literal["none", "border", "hsv", "grabcut"]
+_METHODS = ("none", "border", "hsv", "grabcut")
+#: Morphology kernel side per method when ``kernel_px`` is None (the border mask is already
+#: smoothed, and a 5-px opening erases a pen 3-4 px wide at 214x120).
+_DEFAULT_KERNEL_PX = {"none": 0, "border": 3, "hsv": 5, "grabcut": 5}
 #: Which connected components of the foreground to keep: all of them, the largest, or
 #: the one with the best area x centre-prior score (objects are near the image centre).
 ComponentRule = Literal["all", "largest", "center"]
@@ -41,9 +57,29 @@ class SegmentationConfig:
     """How to separate the object from the background.
 
     Attributes:
-        method: ``"none"`` (pass-through), ``"hsv"`` or ``"grabcut"``.
+        method: ``"border"``, ``"hsv"``, ``"grabcut"`` or ``"none"`` (pass-through).
         work_scale: Scale factor the mask is computed at (0 < s <= 1); 0.25 turns 856x480
             into 214x120.
+        min_work_px: ``"border"``: the working image's shorter side is at least this
+            many pixels (never more than the input's), so that a frame already decoded
+            at 1/4 scale (214x120) is not shrunk again to 54x30, too coarse for a pen.
+            0 leaves ``work_scale`` alone. (``"hsv"`` and ``"grabcut"`` ignore it, so
+            their masks are those of earlier versions.)
+        border_frac: ``"border"``: width of the border frame the background colours are
+            learnt from, as a fraction of the working image's shorter side (at least
+            1 px).
+        hist_bins: ``"border"``: histogram bins per channel (hue and saturation).
+        border_sides: ``"border"``: a colour is background when it is common on at least
+            this many of the four sides of the border (1-4). 2 keeps an object that is
+            cut by one side of the frame (an edge cell of a grid scan).
+        bg_max: ``"border"``: a pixel is foreground where the background likelihood of
+            its colour (box-blurred over ``blur_px``), in [0, 1], is below this.
+        blur_px: ``"border"``: side of the box filter applied to the background
+            likelihood; 0 or 1 disables it.
+        edge_weight: ``"border"``, ``keep="center"`` or ``"largest"``: the score of a
+            component touching the image edge is multiplied by this (in [0, 1]), so
+            clutter cut by the frame (a sheet of paper) loses to an object inside it,
+            while an object cut by the frame, alone, still wins.
         s_min: ``"hsv"``: minimum saturation (0-255) of a foreground pixel.
         v_min: ``"hsv"``: minimum value/brightness (0-255) of a foreground pixel.
         v_max: ``"hsv"``: maximum value (0-255); lower it to drop specular highlights.
@@ -51,7 +87,8 @@ class SegmentationConfig:
             must fall in; empty means any hue. ``((0, 10), (170, 180))`` is red, as in the
             authors' code.
         kernel_px: Side of the elliptic opening/closing kernel at the working scale, in
-            pixels; 0 or 1 disables morphology.
+            pixels; 0 or 1 disables morphology; None picks the method's own (3 for
+            ``"border"``, 5 for ``"hsv"`` and ``"grabcut"``).
         keep: Which connected components to keep (see :data:`ComponentRule`).
         center_sigma: Width of the Gaussian centre prior used by ``keep="center"``, as a
             fraction of the image diagonal.
@@ -61,13 +98,20 @@ class SegmentationConfig:
         iterations: ``"grabcut"``: number of GrabCut iterations.
     """
 
-    method: SegmentationMethod = "hsv"
+    method: SegmentationMethod = "border"
     work_scale: float = 0.25
+    min_work_px: int = 120
+    border_frac: float = 0.03
+    hist_bins: int = 16
+    border_sides: int = 2
+    bg_max: float = 0.5
+    blur_px: int = 3
+    edge_weight: float = 0.1
     s_min: int = 60
     v_min: int = 40
     v_max: int = 255
     hue_ranges: tuple[tuple[int, int], ...] = ()
-    kernel_px: int = 5
+    kernel_px: int | None = None
     keep: ComponentRule = "center"
     center_sigma: float = 0.25
     fill_holes: bool = True
@@ -76,9 +120,10 @@ class SegmentationConfig:
     iterations: int = 2
 
     def __post_init__(self) -> None:
-        if self.method not in ("none", "hsv", "grabcut"):
+        if self.method not in _METHODS:
             raise PerceptionError(
-                f"Unknown segmentation method {self.method!r}; expected 'none', 'hsv' or 'grabcut'."
+                f"Unknown segmentation method {self.method!r}; expected 'border', 'hsv', "
+                "'grabcut' or 'none'."
             )
         if self.keep not in ("all", "largest", "center"):
             raise PerceptionError(
@@ -105,10 +150,37 @@ class SegmentationConfig:
                     f"SegmentationConfig.hue_ranges entries must satisfy 0 <= low <= high "
                     f"<= 180 (OpenCV hue), got {(low, high)!r}."
                 )
-        if self.kernel_px < 0:
+        if self.kernel_px is not None and self.kernel_px < 0:
             raise PerceptionError(
-                f"SegmentationConfig.kernel_px must be >= 0, got {self.kernel_px!r}."
+                f"SegmentationConfig.kernel_px must be >= 0 or None, got {self.kernel_px!r}."
             )
+        if not isinstance(self.min_work_px, int) or self.min_work_px < 0:
+            raise PerceptionError(
+                f"SegmentationConfig.min_work_px must be an int >= 0, got {self.min_work_px!r}."
+            )
+        if not 0.0 < self.border_frac < 0.5:
+            raise PerceptionError(
+                f"SegmentationConfig.border_frac must be in (0, 0.5), got {self.border_frac!r}."
+            )
+        if not isinstance(self.hist_bins, int) or not 2 <= self.hist_bins <= 180:
+            raise PerceptionError(
+                f"SegmentationConfig.hist_bins must be an int in [2, 180], got {self.hist_bins!r}."
+            )
+        if not isinstance(self.border_sides, int) or not 1 <= self.border_sides <= 4:
+            raise PerceptionError(
+                f"SegmentationConfig.border_sides must be an int in [1, 4], "
+                f"got {self.border_sides!r}."
+            )
+        if not 0.0 <= self.edge_weight <= 1.0:
+            raise PerceptionError(
+                f"SegmentationConfig.edge_weight must be in [0, 1], got {self.edge_weight!r}."
+            )
+        if not 0.0 < self.bg_max <= 1.0:
+            raise PerceptionError(
+                f"SegmentationConfig.bg_max must be in (0, 1], got {self.bg_max!r}."
+            )
+        if self.blur_px < 0:
+            raise PerceptionError(f"SegmentationConfig.blur_px must be >= 0, got {self.blur_px!r}.")
         if self.center_sigma <= 0.0:
             raise PerceptionError(
                 f"SegmentationConfig.center_sigma must be > 0, got {self.center_sigma!r}."
@@ -155,6 +227,41 @@ def _foreground_hsv(small: NDArray[np.uint8], cfg: SegmentationConfig) -> NDArra
     return mask
 
 
+def _foreground_border(small: NDArray[np.uint8], cfg: SegmentationConfig) -> NDArray[np.uint8]:
+    h, w = small.shape[:2]
+    b = max(1, round(cfg.border_frac * min(h, w)))
+    hsv = _u8(cv2.cvtColor(small, cv2.COLOR_BGR2HSV))
+    channels, bins, ranges = [0, 1], [cfg.hist_bins, cfg.hist_bins], [0, 180, 0, 256]
+
+    def hist(x: NDArray[np.uint8]) -> NDArray[np.float64]:
+        counts = np.asarray(
+            cv2.calcHist([np.ascontiguousarray(x)], channels, None, bins, ranges), np.float64
+        )
+        return counts / max(float(counts.sum()), 1.0)
+
+    in_image = np.maximum(hist(hsv), 1e-12)
+    # P(background | colour) up to a constant, per side: the colour's share of that side's
+    # strip over its share of the whole image. A colour common in the strip but rare
+    # overall (the table) scores >= 1; one absent from it (the object) scores 0. The
+    # border_sides-th largest of the four is kept, so an object cut by one side of the
+    # frame is not learnt as background from that side alone.
+    sides = [hsv[:b], hsv[h - b :], hsv[:, :b], hsv[:, w - b :]]
+    ratios = np.sort(np.stack([hist(x) / in_image for x in sides]), axis=0)
+    ratio = ratios[4 - cfg.border_sides]
+    likelihood = np.clip(ratio * 255.0, 0.0, 255.0).astype(np.float32)
+    bg = _u8(cv2.calcBackProject([hsv], channels, likelihood, ranges, 1))
+    if cfg.blur_px > 1:
+        bg = _u8(cv2.blur(bg, (cfg.blur_px, cfg.blur_px)))
+    return np.where(bg < cfg.bg_max * 255.0, 255, 0).astype(np.uint8)
+
+
+def _work_size(w: int, h: int, cfg: SegmentationConfig) -> tuple[int, int]:
+    scale = cfg.work_scale
+    if cfg.method == "border" and cfg.min_work_px > 0:
+        scale = min(1.0, max(scale, cfg.min_work_px / min(h, w)))
+    return max(1, round(w * scale)), max(1, round(h * scale))
+
+
 def _foreground_grabcut(small: NDArray[np.uint8], cfg: SegmentationConfig) -> NDArray[np.uint8]:
     h, w = small.shape[:2]
     rw, rh = max(1, round(w * cfg.rect_frac)), max(1, round(h * cfg.rect_frac))
@@ -196,6 +303,12 @@ def _select_components(mask: NDArray[np.uint8], cfg: SegmentationConfig) -> NDAr
             sigma = cfg.center_sigma * float(np.hypot(h, w))
             d2 = (centroids[1:, 0] - (w - 1) / 2) ** 2 + (centroids[1:, 1] - (h - 1) / 2) ** 2
             score = areas * np.exp(-d2 / (2.0 * sigma * sigma))
+        if cfg.method == "border" and cfg.edge_weight != 1.0:
+            x, y = stats[1:, cv2.CC_STAT_LEFT], stats[1:, cv2.CC_STAT_TOP]
+            x1 = x + stats[1:, cv2.CC_STAT_WIDTH]
+            y1 = y + stats[1:, cv2.CC_STAT_HEIGHT]
+            touches = (x == 0) | (y == 0) | (x1 == w) | (y1 == h)
+            score = np.where(touches, score * cfg.edge_weight, score)
         score = np.where(ok, score, -1.0)
         keep = np.array([int(np.argmax(score)) + 1])
     lut = np.zeros(count, np.uint8)
@@ -230,17 +343,21 @@ def segment(image: NDArray[np.uint8], config: SegmentationConfig | None = None) 
         mask_full = np.ones((h, w), bool)
         out = image.copy()
     else:
-        sw, sh = max(1, round(w * cfg.work_scale)), max(1, round(h * cfg.work_scale))
+        sw, sh = _work_size(w, h, cfg)
         small = (
             image
             if (sw, sh) == (w, h)
             else _u8(cv2.resize(image, (sw, sh), interpolation=cv2.INTER_AREA))
         )
-        mask = (
-            _foreground_hsv(small, cfg) if cfg.method == "hsv" else _foreground_grabcut(small, cfg)
-        )
-        if cfg.kernel_px > 1:
-            kernel = cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (cfg.kernel_px, cfg.kernel_px))
+        if cfg.method == "border":
+            mask = _foreground_border(small, cfg)
+        elif cfg.method == "hsv":
+            mask = _foreground_hsv(small, cfg)
+        else:
+            mask = _foreground_grabcut(small, cfg)
+        k = _DEFAULT_KERNEL_PX[cfg.method] if cfg.kernel_px is None else cfg.kernel_px
+        if k > 1:
+            kernel = cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (k, k))
             mask = _u8(cv2.morphologyEx(mask, cv2.MORPH_OPEN, kernel))
             mask = _u8(cv2.morphologyEx(mask, cv2.MORPH_CLOSE, kernel))
         mask = _select_components(mask, cfg)

@@ -5,7 +5,7 @@ reduced scale, segmented the same way (or not at all), then resized by the model
 preprocessing. :func:`perceiver_from_run` reads the run's ``config.json`` for that and
 keys the perception cache by the checkpoint's sha256. Saliency is computed on the
 segmented view (the paper's choice), with the run's segmentation or, for a run trained
-on raw frames, the HSV background removal.
+on raw frames, the default ("border") background removal.
 """
 
 from __future__ import annotations
@@ -48,10 +48,10 @@ def perceiver_from_run(
     cfg = load_run_config(run)
     ckpt = load_checkpoint(resolve_checkpoint(run, checkpoint))
     seg = str(cfg["data"].get("segmentation", "none"))
-    if seg not in ("none", "hsv", "grabcut"):
+    if seg not in ("none", "border", "hsv", "grabcut"):
         raise ReplayError(f"Run {run} was trained with unknown segmentation {seg!r}.")
     perception = PerceptionConfig(
-        segmentation=SegmentationConfig(method="hsv" if seg == "none" else seg),  # type: ignore[arg-type]
+        segmentation=SegmentationConfig(method="border" if seg == "none" else seg),  # type: ignore[arg-type]
         saliency_input="segmented",
         classifier_input="raw" if seg == "none" else "segmented",
     )
