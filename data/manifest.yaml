@@ -15,11 +15,11 @@ flights:
     instance_index: 0
     instance_seed: 2968811710
     free:
-      frames: 30
+      frames: 12
       frame_period_ns: 200000000
-      hover_frames: 4
-      target_size_px: [170.0, 290.0]
-      offset_sigma_px: [120.0, 70.0]
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
       offset_max_px: [380.0, 220.0]
       drift_px: 3.0
       azimuth_jitter_rad: 0.3
@@ -39,45 +39,8 @@ flights:
       ambient: [0.15, 0.35]
       shadow_size_px: 1024
       multisamples: 0
-  frames: 30
-  sha256: 48cf86adbbec140cc31521352950da967f0f9803d1c9b1086d817ca283196532
-- id: demo-pen-00-free1
-  path: free/demo-pen-00-free1.mcap
-  object: pen
-  instance: pen-00
-  kind: free-flight
-  split: train
-  seed: 2963646880
-  params:
-    instance_index: 0
-    instance_seed: 2968811710
-    free:
-      frames: 30
-      frame_period_ns: 200000000
-      hover_frames: 4
-      target_size_px: [170.0, 290.0]
-      offset_sigma_px: [120.0, 70.0]
-      offset_max_px: [380.0, 220.0]
-      drift_px: 3.0
-      azimuth_jitter_rad: 0.3
-      roll_jitter_rad: 0.03
-    capture:
-      jpeg_quality: [80, 92]
-      noise_sigma: [1.0, 4.0]
-      distort: true
-      masks: false
-    scene:
-      clutter_min: 3
-      clutter_max: 8
-      clutter_radius_m: [0.26, 0.75]
-      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
-      pitch_rad: [0.5235987755982988, 0.8726646259971648]
-      light_diffuse: [0.45, 0.9]
-      ambient: [0.15, 0.35]
-      shadow_size_px: 1024
-      multisamples: 0
-  frames: 30
-  sha256: 6bf68916ffbc61becf259d482e92fc53df16e94d9f7a23541e7b2b8221ba4aa3
+  frames: 12
+  sha256: 7b18593776373ad444eacff8943e593804d85febbd86a549d8fea9a10c27a7ac
 - id: demo-pen-01-free0
   path: free/demo-pen-01-free0.mcap
   object: pen
@@ -89,11 +52,11 @@ flights:
     instance_index: 1
     instance_seed: 3831201730
     free:
-      frames: 30
+      frames: 12
       frame_period_ns: 200000000
-      hover_frames: 4
-      target_size_px: [170.0, 290.0]
-      offset_sigma_px: [120.0, 70.0]
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
       offset_max_px: [380.0, 220.0]
       drift_px: 3.0
       azimuth_jitter_rad: 0.3
@@ -113,45 +76,8 @@ flights:
       ambient: [0.15, 0.35]
       shadow_size_px: 1024
       multisamples: 0
-  frames: 30
-  sha256: 5554cae8648a49d77f01a4f5d2bfdff20cd8a86623241889af2d2e0830915b9c
-- id: demo-pen-01-free1
-  path: free/demo-pen-01-free1.mcap
-  object: pen
-  instance: pen-01
-  kind: free-flight
-  split: train
-  seed: 1834199688
-  params:
-    instance_index: 1
-    instance_seed: 3831201730
-    free:
-      frames: 30
-      frame_period_ns: 200000000
-      hover_frames: 4
-      target_size_px: [170.0, 290.0]
-      offset_sigma_px: [120.0, 70.0]
-      offset_max_px: [380.0, 220.0]
-      drift_px: 3.0
-      azimuth_jitter_rad: 0.3
-      roll_jitter_rad: 0.03
-    capture:
-      jpeg_quality: [80, 92]
-      noise_sigma: [1.0, 4.0]
-      distort: true
-      masks: false
-    scene:
-      clutter_min: 3
-      clutter_max: 8
-      clutter_radius_m: [0.26, 0.75]
-      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
-      pitch_rad: [0.5235987755982988, 0.8726646259971648]
-      light_diffuse: [0.45, 0.9]
-      ambient: [0.15, 0.35]
-      shadow_size_px: 1024
-      multisamples: 0
-  frames: 30
-  sha256: 800c0bd02ef805d77170d40fd6cbc09d368ff61ba84755fa470129a2e42113da
+  frames: 12
+  sha256: bbe33fde66e936ee64efdbf95666a17441a915acfbd686e5d4fd362914dcb353
 - id: demo-pen-02-free0
   path: free/demo-pen-02-free0.mcap
   object: pen
@@ -163,11 +89,11 @@ flights:
     instance_index: 2
     instance_seed: 2926792190
     free:
-      frames: 30
+      frames: 12
       frame_period_ns: 200000000
-      hover_frames: 4
-      target_size_px: [170.0, 290.0]
-      offset_sigma_px: [120.0, 70.0]
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
       offset_max_px: [380.0, 220.0]
       drift_px: 3.0
       azimuth_jitter_rad: 0.3
@@ -187,45 +113,8 @@ flights:
       ambient: [0.15, 0.35]
       shadow_size_px: 1024
       multisamples: 0
-  frames: 30
-  sha256: f8a320373d1273b44a81b6712346ffce85f6ce0a9140e39314b119a5da78e149
-- id: demo-pen-02-free1
-  path: free/demo-pen-02-free1.mcap
-  object: pen
-  instance: pen-02
-  kind: free-flight
-  split: train
-  seed: 1014801035
-  params:
-    instance_index: 2
-    instance_seed: 2926792190
-    free:
-      frames: 30
-      frame_period_ns: 200000000
-      hover_frames: 4
-      target_size_px: [170.0, 290.0]
-      offset_sigma_px: [120.0, 70.0]
-      offset_max_px: [380.0, 220.0]
-      drift_px: 3.0
-      azimuth_jitter_rad: 0.3
-      roll_jitter_rad: 0.03
-    capture:
-      jpeg_quality: [80, 92]
-      noise_sigma: [1.0, 4.0]
-      distort: true
-      masks: false
-    scene:
-      clutter_min: 3
-      clutter_max: 8
-      clutter_radius_m: [0.26, 0.75]
-      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
-      pitch_rad: [0.5235987755982988, 0.8726646259971648]
-      light_diffuse: [0.45, 0.9]
-      ambient: [0.15, 0.35]
-      shadow_size_px: 1024
-      multisamples: 0
-  frames: 30
-  sha256: 5bed8a1c0e08c5bc4bc0d4b0234173424e86f42739e2c15a93133b97ecd05b5b
+  frames: 12
+  sha256: 5e26543f8e6197b5b88f4aa5bcd839c6ec0e8300f50eee4b55f48bcb5216d83c
 - id: demo-pen-03-free0
   path: free/demo-pen-03-free0.mcap
   object: pen
@@ -237,11 +126,11 @@ flights:
     instance_index: 3
     instance_seed: 198478470
     free:
-      frames: 30
+      frames: 12
       frame_period_ns: 200000000
-      hover_frames: 4
-      target_size_px: [170.0, 290.0]
-      offset_sigma_px: [120.0, 70.0]
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
       offset_max_px: [380.0, 220.0]
       drift_px: 3.0
       azimuth_jitter_rad: 0.3
@@ -261,45 +150,8 @@ flights:
       ambient: [0.15, 0.35]
       shadow_size_px: 1024
       multisamples: 0
-  frames: 30
-  sha256: 9c5198eff85d482c1fb245908d1017357416137d6b20d9c6f6f9b8324fd93410
-- id: demo-pen-03-free1
-  path: free/demo-pen-03-free1.mcap
-  object: pen
-  instance: pen-03
-  kind: free-flight
-  split: train
-  seed: 3863644730
-  params:
-    instance_index: 3
-    instance_seed: 198478470
-    free:
-      frames: 30
-      frame_period_ns: 200000000
-      hover_frames: 4
-      target_size_px: [170.0, 290.0]
-      offset_sigma_px: [120.0, 70.0]
-      offset_max_px: [380.0, 220.0]
-      drift_px: 3.0
-      azimuth_jitter_rad: 0.3
-      roll_jitter_rad: 0.03
-    capture:
-      jpeg_quality: [80, 92]
-      noise_sigma: [1.0, 4.0]
-      distort: true
-      masks: false
-    scene:
-      clutter_min: 3
-      clutter_max: 8
-      clutter_radius_m: [0.26, 0.75]
-      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
-      pitch_rad: [0.5235987755982988, 0.8726646259971648]
-      light_diffuse: [0.45, 0.9]
-      ambient: [0.15, 0.35]
-      shadow_size_px: 1024
-      multisamples: 0
-  frames: 30
-  sha256: 8948e22e2e543860019aa25ff3408f61bf3f669af5d6015ff5d30be25f981675
+  frames: 12
+  sha256: 13fc6d5bc798c8f713da81a3dc88a2fc6418d80f3d6f312577ab2c795825de91
 - id: demo-pen-04-free0
   path: free/demo-pen-04-free0.mcap
   object: pen
@@ -311,11 +163,11 @@ flights:
     instance_index: 4
     instance_seed: 53917133
     free:
-      frames: 30
+      frames: 12
       frame_period_ns: 200000000
-      hover_frames: 4
-      target_size_px: [170.0, 290.0]
-      offset_sigma_px: [120.0, 70.0]
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
       offset_max_px: [380.0, 220.0]
       drift_px: 3.0
       azimuth_jitter_rad: 0.3
@@ -335,61 +187,24 @@ flights:
       ambient: [0.15, 0.35]
       shadow_size_px: 1024
       multisamples: 0
-  frames: 30
-  sha256: 6cbd0e4d155d599db1cf7021cbd93d9066a9b5c6d4fae8786e4b1cd73e85dd40
-- id: demo-pen-04-free1
-  path: free/demo-pen-04-free1.mcap
-  object: pen
-  instance: pen-04
-  kind: free-flight
-  split: train
-  seed: 1855829670
-  params:
-    instance_index: 4
-    instance_seed: 53917133
-    free:
-      frames: 30
-      frame_period_ns: 200000000
-      hover_frames: 4
-      target_size_px: [170.0, 290.0]
-      offset_sigma_px: [120.0, 70.0]
-      offset_max_px: [380.0, 220.0]
-      drift_px: 3.0
-      azimuth_jitter_rad: 0.3
-      roll_jitter_rad: 0.03
-    capture:
-      jpeg_quality: [80, 92]
-      noise_sigma: [1.0, 4.0]
-      distort: true
-      masks: false
-    scene:
-      clutter_min: 3
-      clutter_max: 8
-      clutter_radius_m: [0.26, 0.75]
-      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
-      pitch_rad: [0.5235987755982988, 0.8726646259971648]
-      light_diffuse: [0.45, 0.9]
-      ambient: [0.15, 0.35]
-      shadow_size_px: 1024
-      multisamples: 0
-  frames: 30
-  sha256: 0906b2c7852aacdcb99d6ac393108b9e6a79731856fda5a05e3ddcac955b2eff
+  frames: 12
+  sha256: c2a37cf3b15737770ebde37a285e23b01428cd8d0b3b24487bb3dc0a81514103
 - id: demo-pen-05-free0
   path: free/demo-pen-05-free0.mcap
   object: pen
   instance: pen-05
   kind: free-flight
-  split: val
+  split: train
   seed: 998877570
   params:
     instance_index: 5
     instance_seed: 1387925762
     free:
-      frames: 30
+      frames: 12
       frame_period_ns: 200000000
-      hover_frames: 4
-      target_size_px: [170.0, 290.0]
-      offset_sigma_px: [120.0, 70.0]
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
       offset_max_px: [380.0, 220.0]
       drift_px: 3.0
       azimuth_jitter_rad: 0.3
@@ -409,61 +224,24 @@ flights:
       ambient: [0.15, 0.35]
       shadow_size_px: 1024
       multisamples: 0
-  frames: 30
-  sha256: 95e0127b3a3666bb419914e6502bb0aaf7b79c6813a6076f4b1dabbc382436f3
-- id: demo-pen-05-free1
-  path: free/demo-pen-05-free1.mcap
-  object: pen
-  instance: pen-05
-  kind: free-flight
-  split: val
-  seed: 4113044204
-  params:
-    instance_index: 5
-    instance_seed: 1387925762
-    free:
-      frames: 30
-      frame_period_ns: 200000000
-      hover_frames: 4
-      target_size_px: [170.0, 290.0]
-      offset_sigma_px: [120.0, 70.0]
-      offset_max_px: [380.0, 220.0]
-      drift_px: 3.0
-      azimuth_jitter_rad: 0.3
-      roll_jitter_rad: 0.03
-    capture:
-      jpeg_quality: [80, 92]
-      noise_sigma: [1.0, 4.0]
-      distort: true
-      masks: false
-    scene:
-      clutter_min: 3
-      clutter_max: 8
-      clutter_radius_m: [0.26, 0.75]
-      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
-      pitch_rad: [0.5235987755982988, 0.8726646259971648]
-      light_diffuse: [0.45, 0.9]
-      ambient: [0.15, 0.35]
-      shadow_size_px: 1024
-      multisamples: 0
-  frames: 30
-  sha256: d90a07961c2f9734e03a21fb15812ff6c03726407f78ac9b686c261a3aca0b54
+  frames: 12
+  sha256: e3f6b35b0a2e5abf5ae88239bf464e782422481aacb3f244f6fff08474802ab6
 - id: demo-pen-06-free0
   path: free/demo-pen-06-free0.mcap
   object: pen
   instance: pen-06
   kind: free-flight
-  split: test
+  split: train
   seed: 4085968735
   params:
     instance_index: 6
     instance_seed: 3226724236
     free:
-      frames: 30
+      frames: 12
       frame_period_ns: 200000000
-      hover_frames: 4
-      target_size_px: [170.0, 290.0]
-      offset_sigma_px: [120.0, 70.0]
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
       offset_max_px: [380.0, 220.0]
       drift_px: 3.0
       azimuth_jitter_rad: 0.3
@@ -483,61 +261,24 @@ flights:
       ambient: [0.15, 0.35]
       shadow_size_px: 1024
       multisamples: 0
-  frames: 30
-  sha256: 0cd145c42e5f200ed80e503b9ee3bb1ab17be253bcb34cdabf08dce463c5754e
-- id: demo-pen-06-free1
-  path: free/demo-pen-06-free1.mcap
-  object: pen
-  instance: pen-06
-  kind: free-flight
-  split: test
-  seed: 3155709108
-  params:
-    instance_index: 6
-    instance_seed: 3226724236
-    free:
-      frames: 30
-      frame_period_ns: 200000000
-      hover_frames: 4
-      target_size_px: [170.0, 290.0]
-      offset_sigma_px: [120.0, 70.0]
-      offset_max_px: [380.0, 220.0]
-      drift_px: 3.0
-      azimuth_jitter_rad: 0.3
-      roll_jitter_rad: 0.03
-    capture:
-      jpeg_quality: [80, 92]
-      noise_sigma: [1.0, 4.0]
-      distort: true
-      masks: false
-    scene:
-      clutter_min: 3
-      clutter_max: 8
-      clutter_radius_m: [0.26, 0.75]
-      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
-      pitch_rad: [0.5235987755982988, 0.8726646259971648]
-      light_diffuse: [0.45, 0.9]
-      ambient: [0.15, 0.35]
-      shadow_size_px: 1024
-      multisamples: 0
-  frames: 30
-  sha256: 0505f915d6206014c31c8ed4feec12502842aa0e4003b4c5dcf45bebac23a29e
+  frames: 12
+  sha256: b492e2699cc79cb6128b4fe774b15dfb381b55d2f58509562309026aa4c6fc6c
 - id: demo-pen-07-free0
   path: free/demo-pen-07-free0.mcap
   object: pen
   instance: pen-07
   kind: free-flight
-  split: test
+  split: train
   seed: 1536972141
   params:
     instance_index: 7
     instance_seed: 3185474749
     free:
-      frames: 30
+      frames: 12
       frame_period_ns: 200000000
-      hover_frames: 4
-      target_size_px: [170.0, 290.0]
-      offset_sigma_px: [120.0, 70.0]
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
       offset_max_px: [380.0, 220.0]
       drift_px: 3.0
       azimuth_jitter_rad: 0.3
@@ -557,61 +298,24 @@ flights:
       ambient: [0.15, 0.35]
       shadow_size_px: 1024
       multisamples: 0
-  frames: 30
-  sha256: cddab03fa6b307bb51c044f7dd282bfa46785e7a3732468b79c47ca2cc7f0662
-- id: demo-pen-07-free1
-  path: free/demo-pen-07-free1.mcap
-  object: pen
-  instance: pen-07
-  kind: free-flight
-  split: test
-  seed: 560448880
-  params:
-    instance_index: 7
-    instance_seed: 3185474749
-    free:
-      frames: 30
-      frame_period_ns: 200000000
-      hover_frames: 4
-      target_size_px: [170.0, 290.0]
-      offset_sigma_px: [120.0, 70.0]
-      offset_max_px: [380.0, 220.0]
-      drift_px: 3.0
-      azimuth_jitter_rad: 0.3
-      roll_jitter_rad: 0.03
-    capture:
-      jpeg_quality: [80, 92]
-      noise_sigma: [1.0, 4.0]
-      distort: true
-      masks: false
-    scene:
-      clutter_min: 3
-      clutter_max: 8
-      clutter_radius_m: [0.26, 0.75]
-      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
-      pitch_rad: [0.5235987755982988, 0.8726646259971648]
-      light_diffuse: [0.45, 0.9]
-      ambient: [0.15, 0.35]
-      shadow_size_px: 1024
-      multisamples: 0
-  frames: 30
-  sha256: 3b0a0db7b556afeb5f38584668b438c867e09bafc0ab3c77f1f94912691a8e7c
+  frames: 12
+  sha256: 8cdc8f01de350455057895ef8d213089ffb80d9b3831e27c99b9f5329480892b
 - id: demo-pen-08-free0
   path: free/demo-pen-08-free0.mcap
   object: pen
   instance: pen-08
   kind: free-flight
-  split: test
+  split: train
   seed: 1782524567
   params:
     instance_index: 8
     instance_seed: 2012181747
     free:
-      frames: 30
+      frames: 12
       frame_period_ns: 200000000
-      hover_frames: 4
-      target_size_px: [170.0, 290.0]
-      offset_sigma_px: [120.0, 70.0]
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
       offset_max_px: [380.0, 220.0]
       drift_px: 3.0
       azimuth_jitter_rad: 0.3
@@ -631,24 +335,1282 @@ flights:
       ambient: [0.15, 0.35]
       shadow_size_px: 1024
       multisamples: 0
-  frames: 30
-  sha256: b397612ab98457ab044cce01d3abbb9c46ee79c163523f3144f37d764f7d8575
-- id: demo-pen-08-free1
-  path: free/demo-pen-08-free1.mcap
+  frames: 12
+  sha256: 27fb3646606b5a1edd2e4e97d30cd66ba9d16c7b9d9a1ca7e0a40f1c7e5d6329
+- id: demo-pen-09-free0
+  path: free/demo-pen-09-free0.mcap
   object: pen
-  instance: pen-08
+  instance: pen-09
+  kind: free-flight
+  split: train
+  seed: 678987205
+  params:
+    instance_index: 9
+    instance_seed: 2790678941
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: 136aa2fae23b0ff0994824a06216b08929fad60c16e54b4d644b18c84986e18b
+- id: demo-pen-10-free0
+  path: free/demo-pen-10-free0.mcap
+  object: pen
+  instance: pen-10
+  kind: free-flight
+  split: train
+  seed: 2538566092
+  params:
+    instance_index: 10
+    instance_seed: 1754190249
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: d129783ccebc1b6b83fbdbca12009b3521fa6f3f183a3f15bdc8fbaea181c62d
+- id: demo-pen-11-free0
+  path: free/demo-pen-11-free0.mcap
+  object: pen
+  instance: pen-11
+  kind: free-flight
+  split: train
+  seed: 2762291197
+  params:
+    instance_index: 11
+    instance_seed: 3269583209
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: 61169544c4a50518949d254aeba19ebff78be6ef732c8fee5a41c842e601f0c0
+- id: demo-pen-12-free0
+  path: free/demo-pen-12-free0.mcap
+  object: pen
+  instance: pen-12
+  kind: free-flight
+  split: train
+  seed: 2091657400
+  params:
+    instance_index: 12
+    instance_seed: 163117957
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: 5223b16392636e28891df7551f00560e91cee96e8e7d466d1fe5f924b46222d6
+- id: demo-pen-13-free0
+  path: free/demo-pen-13-free0.mcap
+  object: pen
+  instance: pen-13
+  kind: free-flight
+  split: train
+  seed: 245811891
+  params:
+    instance_index: 13
+    instance_seed: 1684409658
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: ae6bd4226600c129f31ddad042592620d9691c1eeaff0cd98e8f66121d445ff0
+- id: demo-pen-14-free0
+  path: free/demo-pen-14-free0.mcap
+  object: pen
+  instance: pen-14
+  kind: free-flight
+  split: train
+  seed: 4138094288
+  params:
+    instance_index: 14
+    instance_seed: 2911527299
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: c5e00c58eb88796a3ff6372f4922da8536767f3f4ce0b639833d27966bb5f12f
+- id: demo-pen-15-free0
+  path: free/demo-pen-15-free0.mcap
+  object: pen
+  instance: pen-15
+  kind: free-flight
+  split: train
+  seed: 3000196643
+  params:
+    instance_index: 15
+    instance_seed: 817502473
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: 41930546a55adb2804485fb7dcead38a2b61d8e8d8a4d5b1fc542b3cec773306
+- id: demo-pen-16-free0
+  path: free/demo-pen-16-free0.mcap
+  object: pen
+  instance: pen-16
+  kind: free-flight
+  split: train
+  seed: 2365176982
+  params:
+    instance_index: 16
+    instance_seed: 3207880346
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: 2719220e51bda6872ac0ea13e7b5a6900307b059697d43ab358a16020c0f6ab5
+- id: demo-pen-17-free0
+  path: free/demo-pen-17-free0.mcap
+  object: pen
+  instance: pen-17
+  kind: free-flight
+  split: train
+  seed: 1609488870
+  params:
+    instance_index: 17
+    instance_seed: 3077685671
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: 6a093c30cc5329c586bd23c514f3406260f67986853526622dd0cdedb6333fe5
+- id: demo-pen-18-free0
+  path: free/demo-pen-18-free0.mcap
+  object: pen
+  instance: pen-18
+  kind: free-flight
+  split: train
+  seed: 3431847370
+  params:
+    instance_index: 18
+    instance_seed: 566486738
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: 7947e961f208f84177a3223594f7cbf8973abf9d304cdd56417d87f3ea9ce06c
+- id: demo-pen-19-free0
+  path: free/demo-pen-19-free0.mcap
+  object: pen
+  instance: pen-19
+  kind: free-flight
+  split: train
+  seed: 4140666322
+  params:
+    instance_index: 19
+    instance_seed: 2283809948
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: 0fa90b41c2b5466c33f31fcc352cbebf7684c6ae017d476251fca589c427e728
+- id: demo-pen-20-free0
+  path: free/demo-pen-20-free0.mcap
+  object: pen
+  instance: pen-20
+  kind: free-flight
+  split: train
+  seed: 298646932
+  params:
+    instance_index: 20
+    instance_seed: 3756056974
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: 5226a714d26412949987100fd453dffb38368b4fa4e4cccce2711476b4987d59
+- id: demo-pen-21-free0
+  path: free/demo-pen-21-free0.mcap
+  object: pen
+  instance: pen-21
+  kind: free-flight
+  split: train
+  seed: 1916424165
+  params:
+    instance_index: 21
+    instance_seed: 376178749
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: 1654df331426e2128b83186f8ba708702698f973b61fdb40ae17d059daaeceb2
+- id: demo-pen-22-free0
+  path: free/demo-pen-22-free0.mcap
+  object: pen
+  instance: pen-22
+  kind: free-flight
+  split: train
+  seed: 3080516164
+  params:
+    instance_index: 22
+    instance_seed: 1755774366
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: aa9c7bdcec081693e9bec736186987ff6227ef00f8548d3d0837eca2049a4944
+- id: demo-pen-23-free0
+  path: free/demo-pen-23-free0.mcap
+  object: pen
+  instance: pen-23
+  kind: free-flight
+  split: train
+  seed: 2682042594
+  params:
+    instance_index: 23
+    instance_seed: 2314966641
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: 27042c3c56451a6c9f1847bad25978a56c774b3a3f20b89c18e1d7d91c92d480
+- id: demo-pen-24-free0
+  path: free/demo-pen-24-free0.mcap
+  object: pen
+  instance: pen-24
+  kind: free-flight
+  split: train
+  seed: 421458370
+  params:
+    instance_index: 24
+    instance_seed: 1209890983
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: 87ee86e160855e5b09295b7e4998b5f7dfd82ed4d923e65b74dfb5a24771b749
+- id: demo-pen-25-free0
+  path: free/demo-pen-25-free0.mcap
+  object: pen
+  instance: pen-25
+  kind: free-flight
+  split: train
+  seed: 1087812470
+  params:
+    instance_index: 25
+    instance_seed: 263866900
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: 54cd33d8e04fc37c38e37584fdc2db3f722aaa31403fcc64a9aadee1d5f88cd6
+- id: demo-pen-26-free0
+  path: free/demo-pen-26-free0.mcap
+  object: pen
+  instance: pen-26
+  kind: free-flight
+  split: train
+  seed: 4197413511
+  params:
+    instance_index: 26
+    instance_seed: 4043028467
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: 515e20178deee59228f91efdf0a616b9a7cb06f885c1244c2d61de8b588efdfe
+- id: demo-pen-27-free0
+  path: free/demo-pen-27-free0.mcap
+  object: pen
+  instance: pen-27
+  kind: free-flight
+  split: train
+  seed: 3876787584
+  params:
+    instance_index: 27
+    instance_seed: 2698049476
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: ddaca570200d2f528cf2926e1275d02a73d932309c0e566c661bc3fb7619306a
+- id: demo-pen-28-free0
+  path: free/demo-pen-28-free0.mcap
+  object: pen
+  instance: pen-28
+  kind: free-flight
+  split: train
+  seed: 58719295
+  params:
+    instance_index: 28
+    instance_seed: 2078643825
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: f4860ff15fbebd909ae6d9ec636540665f54a0aebd353e579fb03508144f1d9e
+- id: demo-pen-29-free0
+  path: free/demo-pen-29-free0.mcap
+  object: pen
+  instance: pen-29
+  kind: free-flight
+  split: train
+  seed: 482364088
+  params:
+    instance_index: 29
+    instance_seed: 2030781380
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: c9772cd90de38d2292613faff489ba8d430344eabf9588aef2e0acb2528bde6d
+- id: demo-pen-30-free0
+  path: free/demo-pen-30-free0.mcap
+  object: pen
+  instance: pen-30
+  kind: free-flight
+  split: train
+  seed: 2614614925
+  params:
+    instance_index: 30
+    instance_seed: 689812448
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: fdfbfc1b5a1f2f8ca139785fcce00a3a2dba71e6093af7f3fd00f3ce1be04127
+- id: demo-pen-31-free0
+  path: free/demo-pen-31-free0.mcap
+  object: pen
+  instance: pen-31
+  kind: free-flight
+  split: train
+  seed: 717258644
+  params:
+    instance_index: 31
+    instance_seed: 1393286092
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: 857b4edc3dd79f2b8465e14d193a1c3b2a3c24b459e9b40c7bedbfe379502730
+- id: demo-pen-32-free0
+  path: free/demo-pen-32-free0.mcap
+  object: pen
+  instance: pen-32
+  kind: free-flight
+  split: train
+  seed: 2530868712
+  params:
+    instance_index: 32
+    instance_seed: 2513267463
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: 0b0c7ede9ab2de9cd8c2f7142cbccccfd8f49afed5fa5430b38215bd855f28c3
+- id: demo-pen-33-free0
+  path: free/demo-pen-33-free0.mcap
+  object: pen
+  instance: pen-33
+  kind: free-flight
+  split: train
+  seed: 1428202872
+  params:
+    instance_index: 33
+    instance_seed: 619817410
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: cab37fcb23766aa4b4a4d105d9ff43c160e1c1dce50395a79a361057c1bcafc4
+- id: demo-pen-34-free0
+  path: free/demo-pen-34-free0.mcap
+  object: pen
+  instance: pen-34
+  kind: free-flight
+  split: train
+  seed: 1869818118
+  params:
+    instance_index: 34
+    instance_seed: 2009349732
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: a19ff90bf6cddacd4e6475745ab98a5a1d297c8ea6ed9ff7eacf1d1d83fd4d5a
+- id: demo-pen-35-free0
+  path: free/demo-pen-35-free0.mcap
+  object: pen
+  instance: pen-35
+  kind: free-flight
+  split: train
+  seed: 2278143067
+  params:
+    instance_index: 35
+    instance_seed: 2745735902
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: 5890e4efda8128179e42d87a59bdb1e2ba1adb29071abfa1c68c4be4a7681112
+- id: demo-pen-36-free0
+  path: free/demo-pen-36-free0.mcap
+  object: pen
+  instance: pen-36
+  kind: free-flight
+  split: train
+  seed: 1549251773
+  params:
+    instance_index: 36
+    instance_seed: 611687004
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: 774aaf41ecefebf14434f578a9838c831a1501e2ce1ea91888a8a5ac11a0e33c
+- id: demo-pen-37-free0
+  path: free/demo-pen-37-free0.mcap
+  object: pen
+  instance: pen-37
+  kind: free-flight
+  split: train
+  seed: 1677940320
+  params:
+    instance_index: 37
+    instance_seed: 1665608410
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: 3c74a8f12328695f696d048829242067efb5172784dc9404e39898c76beac92f
+- id: demo-pen-38-free0
+  path: free/demo-pen-38-free0.mcap
+  object: pen
+  instance: pen-38
+  kind: free-flight
+  split: train
+  seed: 1294603188
+  params:
+    instance_index: 38
+    instance_seed: 3265102991
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: 9c0bd63cfa914d19d0824fb2dbd37a4a022456e093cbd893a8fd46a9b89404e1
+- id: demo-pen-39-free0
+  path: free/demo-pen-39-free0.mcap
+  object: pen
+  instance: pen-39
+  kind: free-flight
+  split: train
+  seed: 1976648809
+  params:
+    instance_index: 39
+    instance_seed: 1338620693
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: c4a4de6dfebcd2de850d7c0141624951ee719c42334618eae49a602dbb36cec8
+- id: demo-pen-40-free0
+  path: free/demo-pen-40-free0.mcap
+  object: pen
+  instance: pen-40
+  kind: free-flight
+  split: val
+  seed: 2132504722
+  params:
+    instance_index: 40
+    instance_seed: 2321943934
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: 52d905dffa2665eb6caffcc6b1e0c49edf1ba1cdbdc1a244ee6b44865dac9886
+- id: demo-pen-41-free0
+  path: free/demo-pen-41-free0.mcap
+  object: pen
+  instance: pen-41
+  kind: free-flight
+  split: val
+  seed: 2694791378
+  params:
+    instance_index: 41
+    instance_seed: 101595736
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: 8ad227ec0d7b1c3ab67e1ad9eea922f2dc6e68282190edd7f5d8201f1fc4c70a
+- id: demo-pen-42-free0
+  path: free/demo-pen-42-free0.mcap
+  object: pen
+  instance: pen-42
+  kind: free-flight
+  split: val
+  seed: 3981975370
+  params:
+    instance_index: 42
+    instance_seed: 269190533
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: 20082e7340912ea1dae60312d56b81cd2e5abb002e75746e2f49e95d773c590f
+- id: demo-pen-43-free0
+  path: free/demo-pen-43-free0.mcap
+  object: pen
+  instance: pen-43
   kind: free-flight
   split: test
-  seed: 1345191478
+  seed: 1240703245
   params:
-    instance_index: 8
-    instance_seed: 2012181747
+    instance_index: 43
+    instance_seed: 2167457239
     free:
-      frames: 30
+      frames: 12
       frame_period_ns: 200000000
-      hover_frames: 4
-      target_size_px: [170.0, 290.0]
-      offset_sigma_px: [120.0, 70.0]
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
       offset_max_px: [380.0, 220.0]
       drift_px: 3.0
       azimuth_jitter_rad: 0.3
@@ -668,8 +1630,156 @@ flights:
       ambient: [0.15, 0.35]
       shadow_size_px: 1024
       multisamples: 0
-  frames: 30
-  sha256: 4faf94152cb931ad10cb3b1940a9633ed0b56f3ada4e8f2f12bbdb4892e5b198
+  frames: 12
+  sha256: d3c845de7d4fcb615c4d83437c7148780c45d17dfa3263317d69210ce9984ef7
+- id: demo-pen-44-free0
+  path: free/demo-pen-44-free0.mcap
+  object: pen
+  instance: pen-44
+  kind: free-flight
+  split: test
+  seed: 2966573603
+  params:
+    instance_index: 44
+    instance_seed: 2654585977
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: 519b81b01ae8ab29b01514fe9dcddacbda051a4a829f5205bdab0dfe469ccbf5
+- id: demo-pen-45-free0
+  path: free/demo-pen-45-free0.mcap
+  object: pen
+  instance: pen-45
+  kind: free-flight
+  split: test
+  seed: 1652123149
+  params:
+    instance_index: 45
+    instance_seed: 2530600402
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: e93bfd8bc55848d8b180d205f95708e61680c35143002a4516b9bd1d60d1d3ae
+- id: demo-pen-46-free0
+  path: free/demo-pen-46-free0.mcap
+  object: pen
+  instance: pen-46
+  kind: free-flight
+  split: test
+  seed: 470503970
+  params:
+    instance_index: 46
+    instance_seed: 2858552126
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: f5bb717052538c464f5a9305cdcce598f3eb5b41e6209511db0e6ecb1b6b4c7c
+- id: demo-pen-47-free0
+  path: free/demo-pen-47-free0.mcap
+  object: pen
+  instance: pen-47
+  kind: free-flight
+  split: test
+  seed: 3933433198
+  params:
+    instance_index: 47
+    instance_seed: 1730337255
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: 60e14d45c164d673adc4b2d9e8392d9195b839acdc3b495b278d7bf03e519989
 - id: demo-box-00-free0
   path: free/demo-box-00-free0.mcap
   object: box
@@ -681,11 +1791,11 @@ flights:
     instance_index: 0
     instance_seed: 3964924996
     free:
-      frames: 30
+      frames: 12
       frame_period_ns: 200000000
-      hover_frames: 4
-      target_size_px: [170.0, 290.0]
-      offset_sigma_px: [120.0, 70.0]
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
       offset_max_px: [380.0, 220.0]
       drift_px: 3.0
       azimuth_jitter_rad: 0.3
@@ -705,45 +1815,8 @@ flights:
       ambient: [0.15, 0.35]
       shadow_size_px: 1024
       multisamples: 0
-  frames: 30
-  sha256: e6477f2f0280c4009d84fc1b412e44a51bb2024e6d1274c233be3b6a1e22a044
-- id: demo-box-00-free1
-  path: free/demo-box-00-free1.mcap
-  object: box
-  instance: box-00
-  kind: free-flight
-  split: train
-  seed: 3296782725
-  params:
-    instance_index: 0
-    instance_seed: 3964924996
-    free:
-      frames: 30
-      frame_period_ns: 200000000
-      hover_frames: 4
-      target_size_px: [170.0, 290.0]
-      offset_sigma_px: [120.0, 70.0]
-      offset_max_px: [380.0, 220.0]
-      drift_px: 3.0
-      azimuth_jitter_rad: 0.3
-      roll_jitter_rad: 0.03
-    capture:
-      jpeg_quality: [80, 92]
-      noise_sigma: [1.0, 4.0]
-      distort: true
-      masks: false
-    scene:
-      clutter_min: 3
-      clutter_max: 8
-      clutter_radius_m: [0.26, 0.75]
-      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
-      pitch_rad: [0.5235987755982988, 0.8726646259971648]
-      light_diffuse: [0.45, 0.9]
-      ambient: [0.15, 0.35]
-      shadow_size_px: 1024
-      multisamples: 0
-  frames: 30
-  sha256: 84504f8d18f3f5b68f3e6229cbba837389a9ca4ba02db7f76a886993245e8a18
+  frames: 12
+  sha256: ded83141e39ba9aab3008421e069a3cdaf4b3c5f0507996f711eec22b6bc6564
 - id: demo-box-01-free0
   path: free/demo-box-01-free0.mcap
   object: box
@@ -755,11 +1828,11 @@ flights:
     instance_index: 1
     instance_seed: 901243215
     free:
-      frames: 30
+      frames: 12
       frame_period_ns: 200000000
-      hover_frames: 4
-      target_size_px: [170.0, 290.0]
-      offset_sigma_px: [120.0, 70.0]
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
       offset_max_px: [380.0, 220.0]
       drift_px: 3.0
       azimuth_jitter_rad: 0.3
@@ -779,45 +1852,8 @@ flights:
       ambient: [0.15, 0.35]
       shadow_size_px: 1024
       multisamples: 0
-  frames: 30
-  sha256: 24260590d60084816a52317958a99bdb4bcdfce1139c09979a5428a50f3cb3f4
-- id: demo-box-01-free1
-  path: free/demo-box-01-free1.mcap
-  object: box
-  instance: box-01
-  kind: free-flight
-  split: train
-  seed: 1813166511
-  params:
-    instance_index: 1
-    instance_seed: 901243215
-    free:
-      frames: 30
-      frame_period_ns: 200000000
-      hover_frames: 4
-      target_size_px: [170.0, 290.0]
-      offset_sigma_px: [120.0, 70.0]
-      offset_max_px: [380.0, 220.0]
-      drift_px: 3.0
-      azimuth_jitter_rad: 0.3
-      roll_jitter_rad: 0.03
-    capture:
-      jpeg_quality: [80, 92]
-      noise_sigma: [1.0, 4.0]
-      distort: true
-      masks: false
-    scene:
-      clutter_min: 3
-      clutter_max: 8
-      clutter_radius_m: [0.26, 0.75]
-      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
-      pitch_rad: [0.5235987755982988, 0.8726646259971648]
-      light_diffuse: [0.45, 0.9]
-      ambient: [0.15, 0.35]
-      shadow_size_px: 1024
-      multisamples: 0
-  frames: 30
-  sha256: 4f95ebbabcfd7adef097c79b5c0ddde2bc9d8d8e2c6998ee48cd7ebbc4ad606f
+  frames: 12
+  sha256: 16392eb9b19033d951954e7b7e1a93d221fc21f6c3760441830429c726287229
 - id: demo-box-02-free0
   path: free/demo-box-02-free0.mcap
   object: box
@@ -829,11 +1865,11 @@ flights:
     instance_index: 2
     instance_seed: 3884055042
     free:
-      frames: 30
+      frames: 12
       frame_period_ns: 200000000
-      hover_frames: 4
-      target_size_px: [170.0, 290.0]
-      offset_sigma_px: [120.0, 70.0]
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
       offset_max_px: [380.0, 220.0]
       drift_px: 3.0
       azimuth_jitter_rad: 0.3
@@ -853,45 +1889,8 @@ flights:
       ambient: [0.15, 0.35]
       shadow_size_px: 1024
       multisamples: 0
-  frames: 30
-  sha256: 752538857e19ddd01748077fea6c973b0d570ebcc09fe792192e8841a533d4fb
-- id: demo-box-02-free1
-  path: free/demo-box-02-free1.mcap
-  object: box
-  instance: box-02
-  kind: free-flight
-  split: train
-  seed: 3599916686
-  params:
-    instance_index: 2
-    instance_seed: 3884055042
-    free:
-      frames: 30
-      frame_period_ns: 200000000
-      hover_frames: 4
-      target_size_px: [170.0, 290.0]
-      offset_sigma_px: [120.0, 70.0]
-      offset_max_px: [380.0, 220.0]
-      drift_px: 3.0
-      azimuth_jitter_rad: 0.3
-      roll_jitter_rad: 0.03
-    capture:
-      jpeg_quality: [80, 92]
-      noise_sigma: [1.0, 4.0]
-      distort: true
-      masks: false
-    scene:
-      clutter_min: 3
-      clutter_max: 8
-      clutter_radius_m: [0.26, 0.75]
-      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
-      pitch_rad: [0.5235987755982988, 0.8726646259971648]
-      light_diffuse: [0.45, 0.9]
-      ambient: [0.15, 0.35]
-      shadow_size_px: 1024
-      multisamples: 0
-  frames: 30
-  sha256: b03be00461dc8ec8999a49e13673908ccda6c7f262a1fb6b5e5237dab0180810
+  frames: 12
+  sha256: 9920a6856eea6cc3535fe3b674fe14ce9463f8a9cdaa2b0a214bc3ca8753ecf6
 - id: demo-box-03-free0
   path: free/demo-box-03-free0.mcap
   object: box
@@ -903,11 +1902,11 @@ flights:
     instance_index: 3
     instance_seed: 1680122868
     free:
-      frames: 30
+      frames: 12
       frame_period_ns: 200000000
-      hover_frames: 4
-      target_size_px: [170.0, 290.0]
-      offset_sigma_px: [120.0, 70.0]
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
       offset_max_px: [380.0, 220.0]
       drift_px: 3.0
       azimuth_jitter_rad: 0.3
@@ -927,45 +1926,8 @@ flights:
       ambient: [0.15, 0.35]
       shadow_size_px: 1024
       multisamples: 0
-  frames: 30
-  sha256: 1f2bcc5ab36dac2eb94ac5d07ca04dc0e5eb6ef3dd46345aa1e85f098145e384
-- id: demo-box-03-free1
-  path: free/demo-box-03-free1.mcap
-  object: box
-  instance: box-03
-  kind: free-flight
-  split: train
-  seed: 1289612921
-  params:
-    instance_index: 3
-    instance_seed: 1680122868
-    free:
-      frames: 30
-      frame_period_ns: 200000000
-      hover_frames: 4
-      target_size_px: [170.0, 290.0]
-      offset_sigma_px: [120.0, 70.0]
-      offset_max_px: [380.0, 220.0]
-      drift_px: 3.0
-      azimuth_jitter_rad: 0.3
-      roll_jitter_rad: 0.03
-    capture:
-      jpeg_quality: [80, 92]
-      noise_sigma: [1.0, 4.0]
-      distort: true
-      masks: false
-    scene:
-      clutter_min: 3
-      clutter_max: 8
-      clutter_radius_m: [0.26, 0.75]
-      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
-      pitch_rad: [0.5235987755982988, 0.8726646259971648]
-      light_diffuse: [0.45, 0.9]
-      ambient: [0.15, 0.35]
-      shadow_size_px: 1024
-      multisamples: 0
-  frames: 30
-  sha256: 5b76b262405f28c1b2c80abe31a859f90d6a372c4845b4a96feee872c0291303
+  frames: 12
+  sha256: c19826db7d5d2ba9fa40122b7ee356c30d0894b6370e73381c7c713511274333
 - id: demo-box-04-free0
   path: free/demo-box-04-free0.mcap
   object: box
@@ -977,11 +1939,11 @@ flights:
     instance_index: 4
     instance_seed: 1735430462
     free:
-      frames: 30
+      frames: 12
       frame_period_ns: 200000000
-      hover_frames: 4
-      target_size_px: [170.0, 290.0]
-      offset_sigma_px: [120.0, 70.0]
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
       offset_max_px: [380.0, 220.0]
       drift_px: 3.0
       azimuth_jitter_rad: 0.3
@@ -1001,61 +1963,24 @@ flights:
       ambient: [0.15, 0.35]
       shadow_size_px: 1024
       multisamples: 0
-  frames: 30
-  sha256: c8f01457f0e655389cc3ae8ebca5f9f7e59ebe268c38dec537bf38ce37512919
-- id: demo-box-04-free1
-  path: free/demo-box-04-free1.mcap
-  object: box
-  instance: box-04
-  kind: free-flight
-  split: train
-  seed: 2659673963
-  params:
-    instance_index: 4
-    instance_seed: 1735430462
-    free:
-      frames: 30
-      frame_period_ns: 200000000
-      hover_frames: 4
-      target_size_px: [170.0, 290.0]
-      offset_sigma_px: [120.0, 70.0]
-      offset_max_px: [380.0, 220.0]
-      drift_px: 3.0
-      azimuth_jitter_rad: 0.3
-      roll_jitter_rad: 0.03
-    capture:
-      jpeg_quality: [80, 92]
-      noise_sigma: [1.0, 4.0]
-      distort: true
-      masks: false
-    scene:
-      clutter_min: 3
-      clutter_max: 8
-      clutter_radius_m: [0.26, 0.75]
-      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
-      pitch_rad: [0.5235987755982988, 0.8726646259971648]
-      light_diffuse: [0.45, 0.9]
-      ambient: [0.15, 0.35]
-      shadow_size_px: 1024
-      multisamples: 0
-  frames: 30
-  sha256: b6dddbb63d4f978845ec9f32df6ffaa4d9e6f7b76a2d279b205b10400ae4add1
+  frames: 12
+  sha256: 224fce6badc828d0b158a8e08d2e9cf2a0a609be5ca115f875e669bd53c2f026
 - id: demo-box-05-free0
   path: free/demo-box-05-free0.mcap
   object: box
   instance: box-05
   kind: free-flight
-  split: val
+  split: train
   seed: 3461287106
   params:
     instance_index: 5
     instance_seed: 3507651262
     free:
-      frames: 30
+      frames: 12
       frame_period_ns: 200000000
-      hover_frames: 4
-      target_size_px: [170.0, 290.0]
-      offset_sigma_px: [120.0, 70.0]
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
       offset_max_px: [380.0, 220.0]
       drift_px: 3.0
       azimuth_jitter_rad: 0.3
@@ -1075,61 +2000,24 @@ flights:
       ambient: [0.15, 0.35]
       shadow_size_px: 1024
       multisamples: 0
-  frames: 30
-  sha256: 266458cd5fbf6f367168be08a1bda76d12206ffefe7f2f0eeacd1b91911480b4
-- id: demo-box-05-free1
-  path: free/demo-box-05-free1.mcap
-  object: box
-  instance: box-05
-  kind: free-flight
-  split: val
-  seed: 1633758531
-  params:
-    instance_index: 5
-    instance_seed: 3507651262
-    free:
-      frames: 30
-      frame_period_ns: 200000000
-      hover_frames: 4
-      target_size_px: [170.0, 290.0]
-      offset_sigma_px: [120.0, 70.0]
-      offset_max_px: [380.0, 220.0]
-      drift_px: 3.0
-      azimuth_jitter_rad: 0.3
-      roll_jitter_rad: 0.03
-    capture:
-      jpeg_quality: [80, 92]
-      noise_sigma: [1.0, 4.0]
-      distort: true
-      masks: false
-    scene:
-      clutter_min: 3
-      clutter_max: 8
-      clutter_radius_m: [0.26, 0.75]
-      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
-      pitch_rad: [0.5235987755982988, 0.8726646259971648]
-      light_diffuse: [0.45, 0.9]
-      ambient: [0.15, 0.35]
-      shadow_size_px: 1024
-      multisamples: 0
-  frames: 30
-  sha256: a8dcb9966a74b28d66f9e8190224ac6d6563b5675a0ba8c70b30c1d471457872
+  frames: 12
+  sha256: 94d03a3abfe453128b6947ad8b6e0afb63cd24cda30418bde2b364b84dd74ab3
 - id: demo-box-06-free0
   path: free/demo-box-06-free0.mcap
   object: box
   instance: box-06
   kind: free-flight
-  split: test
+  split: train
   seed: 3715863587
   params:
     instance_index: 6
     instance_seed: 2628780106
     free:
-      frames: 30
+      frames: 12
       frame_period_ns: 200000000
-      hover_frames: 4
-      target_size_px: [170.0, 290.0]
-      offset_sigma_px: [120.0, 70.0]
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
       offset_max_px: [380.0, 220.0]
       drift_px: 3.0
       azimuth_jitter_rad: 0.3
@@ -1149,61 +2037,24 @@ flights:
       ambient: [0.15, 0.35]
       shadow_size_px: 1024
       multisamples: 0
-  frames: 30
-  sha256: 5c720aa5475c31a05e0332f22dbad18f8b2814a1e7b5c0a9c5a3b1e92b1e5f69
-- id: demo-box-06-free1
-  path: free/demo-box-06-free1.mcap
-  object: box
-  instance: box-06
-  kind: free-flight
-  split: test
-  seed: 3418653666
-  params:
-    instance_index: 6
-    instance_seed: 2628780106
-    free:
-      frames: 30
-      frame_period_ns: 200000000
-      hover_frames: 4
-      target_size_px: [170.0, 290.0]
-      offset_sigma_px: [120.0, 70.0]
-      offset_max_px: [380.0, 220.0]
-      drift_px: 3.0
-      azimuth_jitter_rad: 0.3
-      roll_jitter_rad: 0.03
-    capture:
-      jpeg_quality: [80, 92]
-      noise_sigma: [1.0, 4.0]
-      distort: true
-      masks: false
-    scene:
-      clutter_min: 3
-      clutter_max: 8
-      clutter_radius_m: [0.26, 0.75]
-      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
-      pitch_rad: [0.5235987755982988, 0.8726646259971648]
-      light_diffuse: [0.45, 0.9]
-      ambient: [0.15, 0.35]
-      shadow_size_px: 1024
-      multisamples: 0
-  frames: 30
-  sha256: 05261db0261c6ea03c7b594ee336568c7f129e4f94e7c8060d9b90da13f8d8ef
+  frames: 12
+  sha256: 6bbdf92c90c285ced1c5d4f3e78f95db05f77eb6aff52dd6f61409597414ab55
 - id: demo-box-07-free0
   path: free/demo-box-07-free0.mcap
   object: box
   instance: box-07
   kind: free-flight
-  split: test
+  split: train
   seed: 3231487652
   params:
     instance_index: 7
     instance_seed: 253989330
     free:
-      frames: 30
+      frames: 12
       frame_period_ns: 200000000
-      hover_frames: 4
-      target_size_px: [170.0, 290.0]
-      offset_sigma_px: [120.0, 70.0]
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
       offset_max_px: [380.0, 220.0]
       drift_px: 3.0
       azimuth_jitter_rad: 0.3
@@ -1223,61 +2074,24 @@ flights:
       ambient: [0.15, 0.35]
       shadow_size_px: 1024
       multisamples: 0
-  frames: 30
-  sha256: a60b720f43533fd23539a3143b970027c18814d8e1a07b57369b46a2cef39e02
-- id: demo-box-07-free1
-  path: free/demo-box-07-free1.mcap
-  object: box
-  instance: box-07
-  kind: free-flight
-  split: test
-  seed: 488236304
-  params:
-    instance_index: 7
-    instance_seed: 253989330
-    free:
-      frames: 30
-      frame_period_ns: 200000000
-      hover_frames: 4
-      target_size_px: [170.0, 290.0]
-      offset_sigma_px: [120.0, 70.0]
-      offset_max_px: [380.0, 220.0]
-      drift_px: 3.0
-      azimuth_jitter_rad: 0.3
-      roll_jitter_rad: 0.03
-    capture:
-      jpeg_quality: [80, 92]
-      noise_sigma: [1.0, 4.0]
-      distort: true
-      masks: false
-    scene:
-      clutter_min: 3
-      clutter_max: 8
-      clutter_radius_m: [0.26, 0.75]
-      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
-      pitch_rad: [0.5235987755982988, 0.8726646259971648]
-      light_diffuse: [0.45, 0.9]
-      ambient: [0.15, 0.35]
-      shadow_size_px: 1024
-      multisamples: 0
-  frames: 30
-  sha256: 573e056d15a1882db7c6acb93c171119700a10f11aaa33e341fbed86e7a8b4dd
+  frames: 12
+  sha256: 7102b155b5395e92480fc8ef6312a1ca4871efeccd92b59089a6897b00006ce3
 - id: demo-box-08-free0
   path: free/demo-box-08-free0.mcap
   object: box
   instance: box-08
   kind: free-flight
-  split: test
+  split: train
   seed: 2575986351
   params:
     instance_index: 8
     instance_seed: 1236819798
     free:
-      frames: 30
+      frames: 12
       frame_period_ns: 200000000
-      hover_frames: 4
-      target_size_px: [170.0, 290.0]
-      offset_sigma_px: [120.0, 70.0]
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
       offset_max_px: [380.0, 220.0]
       drift_px: 3.0
       azimuth_jitter_rad: 0.3
@@ -1297,24 +2111,1282 @@ flights:
       ambient: [0.15, 0.35]
       shadow_size_px: 1024
       multisamples: 0
-  frames: 30
-  sha256: cbd6f013d1570b701f0c2f20f5d66b2907fef16d9b9854e4b40d913c86ea6122
-- id: demo-box-08-free1
-  path: free/demo-box-08-free1.mcap
+  frames: 12
+  sha256: 7f315e9e9b620abc0939cb534349a2cfe62c17578a5fa4f40b39b95af2c0d26b
+- id: demo-box-09-free0
+  path: free/demo-box-09-free0.mcap
   object: box
-  instance: box-08
+  instance: box-09
+  kind: free-flight
+  split: train
+  seed: 2333256806
+  params:
+    instance_index: 9
+    instance_seed: 4206527951
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: 7cc7640a08c50d921293699a3e811229ad461d92d4220e4343c70d595c61d315
+- id: demo-box-10-free0
+  path: free/demo-box-10-free0.mcap
+  object: box
+  instance: box-10
+  kind: free-flight
+  split: train
+  seed: 2361788933
+  params:
+    instance_index: 10
+    instance_seed: 3374987636
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: 6d37369d9aed6f3060700e709a2978181404b7e540ea6bbb22a2247e67a553da
+- id: demo-box-11-free0
+  path: free/demo-box-11-free0.mcap
+  object: box
+  instance: box-11
+  kind: free-flight
+  split: train
+  seed: 350686885
+  params:
+    instance_index: 11
+    instance_seed: 3121772807
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: 2a058b49bef3dec6f44feefa8b5f7b69effaf3db3750e71f59494d84caff196b
+- id: demo-box-12-free0
+  path: free/demo-box-12-free0.mcap
+  object: box
+  instance: box-12
+  kind: free-flight
+  split: train
+  seed: 394497299
+  params:
+    instance_index: 12
+    instance_seed: 2774424488
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: 00f32e64340ab88867d57616d8f74f9489d39e3d358e1a198979df804de17eb7
+- id: demo-box-13-free0
+  path: free/demo-box-13-free0.mcap
+  object: box
+  instance: box-13
+  kind: free-flight
+  split: train
+  seed: 2090726379
+  params:
+    instance_index: 13
+    instance_seed: 2525707706
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: 30562c4d4ad469ab17097a88319b48ab84bf9dcc545371e70faa93dfb8d8ed69
+- id: demo-box-14-free0
+  path: free/demo-box-14-free0.mcap
+  object: box
+  instance: box-14
+  kind: free-flight
+  split: train
+  seed: 3635248793
+  params:
+    instance_index: 14
+    instance_seed: 3019817973
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: c37352c02dbffd8d0271452dae7955bd0f96f14f1252425b1fd94b0678a31d2b
+- id: demo-box-15-free0
+  path: free/demo-box-15-free0.mcap
+  object: box
+  instance: box-15
+  kind: free-flight
+  split: train
+  seed: 1325164169
+  params:
+    instance_index: 15
+    instance_seed: 883346416
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: 31cdf7e7862d63b5daa50a44941c5662587c4fcf2832d75d06a99f8b3b79ed0a
+- id: demo-box-16-free0
+  path: free/demo-box-16-free0.mcap
+  object: box
+  instance: box-16
+  kind: free-flight
+  split: train
+  seed: 1121097137
+  params:
+    instance_index: 16
+    instance_seed: 3142248894
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: e1d4a6ade7ee36349c2b29c4dd622fb5d486c1dfc4dc296d37d0d3a22b7eade7
+- id: demo-box-17-free0
+  path: free/demo-box-17-free0.mcap
+  object: box
+  instance: box-17
+  kind: free-flight
+  split: train
+  seed: 4283553912
+  params:
+    instance_index: 17
+    instance_seed: 4138840400
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: fd8d2042458e644f65211b0643206f6b243ea31bbfaf5f6deaef4fef8a4e8c72
+- id: demo-box-18-free0
+  path: free/demo-box-18-free0.mcap
+  object: box
+  instance: box-18
+  kind: free-flight
+  split: train
+  seed: 426628604
+  params:
+    instance_index: 18
+    instance_seed: 2965153134
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: 3f622370b99e90b1ffcd9226f95c42b52b08df91aed522f5af8757f32bfc6d3b
+- id: demo-box-19-free0
+  path: free/demo-box-19-free0.mcap
+  object: box
+  instance: box-19
+  kind: free-flight
+  split: train
+  seed: 2308360014
+  params:
+    instance_index: 19
+    instance_seed: 3144531634
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: e498554556bd05740c68481832c80445e1b7f35e87754763d49af92eeedc3716
+- id: demo-box-20-free0
+  path: free/demo-box-20-free0.mcap
+  object: box
+  instance: box-20
+  kind: free-flight
+  split: train
+  seed: 2874071918
+  params:
+    instance_index: 20
+    instance_seed: 123767164
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: c21f223fb00193e54ba227ebbdbeee87a7c43b2c892c1fea00cb22d681422781
+- id: demo-box-21-free0
+  path: free/demo-box-21-free0.mcap
+  object: box
+  instance: box-21
+  kind: free-flight
+  split: train
+  seed: 2772545443
+  params:
+    instance_index: 21
+    instance_seed: 3103184617
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: 17ef0df72d70dabead18addbea4b03ad40b8d10081923e8c2d4aa7ee88a21871
+- id: demo-box-22-free0
+  path: free/demo-box-22-free0.mcap
+  object: box
+  instance: box-22
+  kind: free-flight
+  split: train
+  seed: 184572915
+  params:
+    instance_index: 22
+    instance_seed: 863308391
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: dadc25a871b7113075a3e762e74a5b1ae6c03d0f80506f6aa921f7ccb29d01af
+- id: demo-box-23-free0
+  path: free/demo-box-23-free0.mcap
+  object: box
+  instance: box-23
+  kind: free-flight
+  split: train
+  seed: 4000247397
+  params:
+    instance_index: 23
+    instance_seed: 1836552065
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: f0529e79018d13b6dc16a7dec4ca44b51d429d10f46b2680d730a5dd3a669263
+- id: demo-box-24-free0
+  path: free/demo-box-24-free0.mcap
+  object: box
+  instance: box-24
+  kind: free-flight
+  split: train
+  seed: 2845559898
+  params:
+    instance_index: 24
+    instance_seed: 970837444
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: b87b376fd30e4d075548ebadc194aef2f4cdf2cc30aa94936443e2087bafa53f
+- id: demo-box-25-free0
+  path: free/demo-box-25-free0.mcap
+  object: box
+  instance: box-25
+  kind: free-flight
+  split: train
+  seed: 3659975196
+  params:
+    instance_index: 25
+    instance_seed: 1650982897
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: 5cb77abc2d9442082df4ae5433ef8e726116b1478004caa8d37f01a702ff278d
+- id: demo-box-26-free0
+  path: free/demo-box-26-free0.mcap
+  object: box
+  instance: box-26
+  kind: free-flight
+  split: train
+  seed: 170498180
+  params:
+    instance_index: 26
+    instance_seed: 3325602063
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: 65d46eca7a57155c112fea89700868d1d27730ecbcafa3ea674274e8817a30df
+- id: demo-box-27-free0
+  path: free/demo-box-27-free0.mcap
+  object: box
+  instance: box-27
+  kind: free-flight
+  split: train
+  seed: 2184050508
+  params:
+    instance_index: 27
+    instance_seed: 1953701558
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: b0738f9020ab7003d7ff74d72cd63f63b51e715bf6b239749b2abf311c3f8151
+- id: demo-box-28-free0
+  path: free/demo-box-28-free0.mcap
+  object: box
+  instance: box-28
+  kind: free-flight
+  split: train
+  seed: 1898716874
+  params:
+    instance_index: 28
+    instance_seed: 1324946030
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: e26ef0a4d604e9996ff011a45adee83d29decc574f6b270a47efa8621109157b
+- id: demo-box-29-free0
+  path: free/demo-box-29-free0.mcap
+  object: box
+  instance: box-29
+  kind: free-flight
+  split: train
+  seed: 375677737
+  params:
+    instance_index: 29
+    instance_seed: 3694125554
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: 9ee5b243f54a0ccd5c70b48ee2b854846ecbbcca049a2ee2297bdfb0ccd0a212
+- id: demo-box-30-free0
+  path: free/demo-box-30-free0.mcap
+  object: box
+  instance: box-30
+  kind: free-flight
+  split: train
+  seed: 2717826487
+  params:
+    instance_index: 30
+    instance_seed: 3341987026
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: 325f6a3c1d179e09ad3c60bf2155343742500548cb894a3acbc8ab12df1feba0
+- id: demo-box-31-free0
+  path: free/demo-box-31-free0.mcap
+  object: box
+  instance: box-31
+  kind: free-flight
+  split: train
+  seed: 3786442209
+  params:
+    instance_index: 31
+    instance_seed: 619337180
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: 92aa1c14874a0c218a4a85f6a2485b7da9708573a85803b8ea651491711c26a8
+- id: demo-box-32-free0
+  path: free/demo-box-32-free0.mcap
+  object: box
+  instance: box-32
+  kind: free-flight
+  split: train
+  seed: 4142261906
+  params:
+    instance_index: 32
+    instance_seed: 3688901223
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: fb62cd6d4ca9ae0e80fa95f22828605c158cdde7ba06ffe695a110bda2e3e0e7
+- id: demo-box-33-free0
+  path: free/demo-box-33-free0.mcap
+  object: box
+  instance: box-33
+  kind: free-flight
+  split: train
+  seed: 2032108933
+  params:
+    instance_index: 33
+    instance_seed: 3379756729
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: 6d901fde856d2670886a9e838c0e0357d9183b28f883dbfa68fa1c7654ebb867
+- id: demo-box-34-free0
+  path: free/demo-box-34-free0.mcap
+  object: box
+  instance: box-34
+  kind: free-flight
+  split: train
+  seed: 2027169494
+  params:
+    instance_index: 34
+    instance_seed: 2545558809
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: 899a9d33902a9442fe0ddeba747bd77acd997e500f819f19ae2961458ba3f8b0
+- id: demo-box-35-free0
+  path: free/demo-box-35-free0.mcap
+  object: box
+  instance: box-35
+  kind: free-flight
+  split: train
+  seed: 356253065
+  params:
+    instance_index: 35
+    instance_seed: 2802296688
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: 3b6a10d9312ba8ed4b8dbe678cb0d7e562c53997bc0222234c7fc9684bd2edec
+- id: demo-box-36-free0
+  path: free/demo-box-36-free0.mcap
+  object: box
+  instance: box-36
+  kind: free-flight
+  split: train
+  seed: 3079391627
+  params:
+    instance_index: 36
+    instance_seed: 2028628464
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: 883f405374b755d67bed41a7eb4f53b7e9633c49706bb576ff7f90c3603f5dde
+- id: demo-box-37-free0
+  path: free/demo-box-37-free0.mcap
+  object: box
+  instance: box-37
+  kind: free-flight
+  split: train
+  seed: 1020589857
+  params:
+    instance_index: 37
+    instance_seed: 4166316041
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: 57abf94a0dfa5d1fc5258ffd30de90a5745a78820dbfdb77ba217421a9a11167
+- id: demo-box-38-free0
+  path: free/demo-box-38-free0.mcap
+  object: box
+  instance: box-38
+  kind: free-flight
+  split: train
+  seed: 2203340944
+  params:
+    instance_index: 38
+    instance_seed: 1390159955
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: 4ff478b610abac1545b8969844e7b3e268263ecba2f12eaa3bb638d6a011a0b4
+- id: demo-box-39-free0
+  path: free/demo-box-39-free0.mcap
+  object: box
+  instance: box-39
+  kind: free-flight
+  split: train
+  seed: 1210509941
+  params:
+    instance_index: 39
+    instance_seed: 1284878734
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: 679686ecfdb9fd50c1e023a92ac88b8646a84117c344c65a7be0d8fc208b80c3
+- id: demo-box-40-free0
+  path: free/demo-box-40-free0.mcap
+  object: box
+  instance: box-40
+  kind: free-flight
+  split: val
+  seed: 3724975165
+  params:
+    instance_index: 40
+    instance_seed: 1393523483
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: 6f38ed9b24b12245034fed22d409ff03223d5bd62943daeec2013bce2486388c
+- id: demo-box-41-free0
+  path: free/demo-box-41-free0.mcap
+  object: box
+  instance: box-41
+  kind: free-flight
+  split: val
+  seed: 970565493
+  params:
+    instance_index: 41
+    instance_seed: 3659499957
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: e6fc6d1930e5a6c006db633fa6384df4d3c7e6452c4cb988440d879d74b8ed29
+- id: demo-box-42-free0
+  path: free/demo-box-42-free0.mcap
+  object: box
+  instance: box-42
+  kind: free-flight
+  split: val
+  seed: 2385477028
+  params:
+    instance_index: 42
+    instance_seed: 3352027439
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: 0754986d8a224b14149240b62be378f703168f86c098df15a17c117582b04029
+- id: demo-box-43-free0
+  path: free/demo-box-43-free0.mcap
+  object: box
+  instance: box-43
   kind: free-flight
   split: test
-  seed: 3797143837
+  seed: 4083503768
   params:
-    instance_index: 8
-    instance_seed: 1236819798
+    instance_index: 43
+    instance_seed: 2652832585
     free:
-      frames: 30
+      frames: 12
       frame_period_ns: 200000000
-      hover_frames: 4
-      target_size_px: [170.0, 290.0]
-      offset_sigma_px: [120.0, 70.0]
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
       offset_max_px: [380.0, 220.0]
       drift_px: 3.0
       azimuth_jitter_rad: 0.3
@@ -1334,8 +3406,156 @@ flights:
       ambient: [0.15, 0.35]
       shadow_size_px: 1024
       multisamples: 0
-  frames: 30
-  sha256: a45704bb26d08490d7907b7f4cd0e15bc50b074c4d39fb7ad833ddfc77b8fd84
+  frames: 12
+  sha256: 1e5178907ed5135b343f79b988d9b3980db40f06730b897a54f72feb360c9337
+- id: demo-box-44-free0
+  path: free/demo-box-44-free0.mcap
+  object: box
+  instance: box-44
+  kind: free-flight
+  split: test
+  seed: 584912517
+  params:
+    instance_index: 44
+    instance_seed: 260563285
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: 672ba549c0e1eb81d713049478a3ecaea884a5740ef246b82efb96ec64b4ca85
+- id: demo-box-45-free0
+  path: free/demo-box-45-free0.mcap
+  object: box
+  instance: box-45
+  kind: free-flight
+  split: test
+  seed: 1983862606
+  params:
+    instance_index: 45
+    instance_seed: 3660625987
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: 7f985e5b6183508f20fb6a7b0c605c3bdff74eb1fa8abbe905fed47782dca2f0
+- id: demo-box-46-free0
+  path: free/demo-box-46-free0.mcap
+  object: box
+  instance: box-46
+  kind: free-flight
+  split: test
+  seed: 2425475063
+  params:
+    instance_index: 46
+    instance_seed: 1246593101
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: 8dcbf74fdd1dd20c1078e3806a6887bd844b492e421835eb69d910a67022fa78
+- id: demo-box-47-free0
+  path: free/demo-box-47-free0.mcap
+  object: box
+  instance: box-47
+  kind: free-flight
+  split: test
+  seed: 1211378073
+  params:
+    instance_index: 47
+    instance_seed: 4078194285
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: 9640b4986eaaa31e372b3d51f58c567f34ab4fbcfd2822c95a5122cc72ffc0ba
 - id: demo-circle-00-free0
   path: free/demo-circle-00-free0.mcap
   object: circle
@@ -1347,11 +3567,11 @@ flights:
     instance_index: 0
     instance_seed: 3141116543
     free:
-      frames: 30
+      frames: 12
       frame_period_ns: 200000000
-      hover_frames: 4
-      target_size_px: [170.0, 290.0]
-      offset_sigma_px: [120.0, 70.0]
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
       offset_max_px: [380.0, 220.0]
       drift_px: 3.0
       azimuth_jitter_rad: 0.3
@@ -1371,45 +3591,8 @@ flights:
       ambient: [0.15, 0.35]
       shadow_size_px: 1024
       multisamples: 0
-  frames: 30
-  sha256: 589227d85bc410927a4bf65ef699e3716e0ffb03d116c6dac58767a99252e6f7
-- id: demo-circle-00-free1
-  path: free/demo-circle-00-free1.mcap
-  object: circle
-  instance: circle-00
-  kind: free-flight
-  split: train
-  seed: 2860320803
-  params:
-    instance_index: 0
-    instance_seed: 3141116543
-    free:
-      frames: 30
-      frame_period_ns: 200000000
-      hover_frames: 4
-      target_size_px: [170.0, 290.0]
-      offset_sigma_px: [120.0, 70.0]
-      offset_max_px: [380.0, 220.0]
-      drift_px: 3.0
-      azimuth_jitter_rad: 0.3
-      roll_jitter_rad: 0.03
-    capture:
-      jpeg_quality: [80, 92]
-      noise_sigma: [1.0, 4.0]
-      distort: true
-      masks: false
-    scene:
-      clutter_min: 3
-      clutter_max: 8
-      clutter_radius_m: [0.26, 0.75]
-      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
-      pitch_rad: [0.5235987755982988, 0.8726646259971648]
-      light_diffuse: [0.45, 0.9]
-      ambient: [0.15, 0.35]
-      shadow_size_px: 1024
-      multisamples: 0
-  frames: 30
-  sha256: 729a936265c62701183514738728a4a491f3724c7212fb889fe8f7c434469538
+  frames: 12
+  sha256: 0837c0351fb74aa2191d44db21c1b718b22ad5bd4ea88c5fa136b00e7dc276d0
 - id: demo-circle-01-free0
   path: free/demo-circle-01-free0.mcap
   object: circle
@@ -1421,11 +3604,11 @@ flights:
     instance_index: 1
     instance_seed: 1961547765
     free:
-      frames: 30
+      frames: 12
       frame_period_ns: 200000000
-      hover_frames: 4
-      target_size_px: [170.0, 290.0]
-      offset_sigma_px: [120.0, 70.0]
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
       offset_max_px: [380.0, 220.0]
       drift_px: 3.0
       azimuth_jitter_rad: 0.3
@@ -1445,45 +3628,8 @@ flights:
       ambient: [0.15, 0.35]
       shadow_size_px: 1024
       multisamples: 0
-  frames: 30
-  sha256: f124a8371df2a8efc0c4d43453591bb089243f0655c23d4728f92f4c2fec3927
-- id: demo-circle-01-free1
-  path: free/demo-circle-01-free1.mcap
-  object: circle
-  instance: circle-01
-  kind: free-flight
-  split: train
-  seed: 309035019
-  params:
-    instance_index: 1
-    instance_seed: 1961547765
-    free:
-      frames: 30
-      frame_period_ns: 200000000
-      hover_frames: 4
-      target_size_px: [170.0, 290.0]
-      offset_sigma_px: [120.0, 70.0]
-      offset_max_px: [380.0, 220.0]
-      drift_px: 3.0
-      azimuth_jitter_rad: 0.3
-      roll_jitter_rad: 0.03
-    capture:
-      jpeg_quality: [80, 92]
-      noise_sigma: [1.0, 4.0]
-      distort: true
-      masks: false
-    scene:
-      clutter_min: 3
-      clutter_max: 8
-      clutter_radius_m: [0.26, 0.75]
-      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
-      pitch_rad: [0.5235987755982988, 0.8726646259971648]
-      light_diffuse: [0.45, 0.9]
-      ambient: [0.15, 0.35]
-      shadow_size_px: 1024
-      multisamples: 0
-  frames: 30
-  sha256: 793477b28b877262e9907382085bd082b403db2040ff892fc36ee3dd8c753ad7
+  frames: 12
+  sha256: a6a3cac100d67e85f833f73dedd43b60c85b11cb0afce11b67e3cbafaa11aade
 - id: demo-circle-02-free0
   path: free/demo-circle-02-free0.mcap
   object: circle
@@ -1495,11 +3641,11 @@ flights:
     instance_index: 2
     instance_seed: 1425400168
     free:
-      frames: 30
+      frames: 12
       frame_period_ns: 200000000
-      hover_frames: 4
-      target_size_px: [170.0, 290.0]
-      offset_sigma_px: [120.0, 70.0]
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
       offset_max_px: [380.0, 220.0]
       drift_px: 3.0
       azimuth_jitter_rad: 0.3
@@ -1519,45 +3665,8 @@ flights:
       ambient: [0.15, 0.35]
       shadow_size_px: 1024
       multisamples: 0
-  frames: 30
-  sha256: d85a8febf0743f1913ec4cff58634f629f1fe08b55543f70e5324351abf8d93e
-- id: demo-circle-02-free1
-  path: free/demo-circle-02-free1.mcap
-  object: circle
-  instance: circle-02
-  kind: free-flight
-  split: train
-  seed: 630708839
-  params:
-    instance_index: 2
-    instance_seed: 1425400168
-    free:
-      frames: 30
-      frame_period_ns: 200000000
-      hover_frames: 4
-      target_size_px: [170.0, 290.0]
-      offset_sigma_px: [120.0, 70.0]
-      offset_max_px: [380.0, 220.0]
-      drift_px: 3.0
-      azimuth_jitter_rad: 0.3
-      roll_jitter_rad: 0.03
-    capture:
-      jpeg_quality: [80, 92]
-      noise_sigma: [1.0, 4.0]
-      distort: true
-      masks: false
-    scene:
-      clutter_min: 3
-      clutter_max: 8
-      clutter_radius_m: [0.26, 0.75]
-      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
-      pitch_rad: [0.5235987755982988, 0.8726646259971648]
-      light_diffuse: [0.45, 0.9]
-      ambient: [0.15, 0.35]
-      shadow_size_px: 1024
-      multisamples: 0
-  frames: 30
-  sha256: 9057ebe113e8b8e76bde61a5a2c37b7e3a9bd424c743713b274b0fbdfc49fc2c
+  frames: 12
+  sha256: 1fed0062272ce747425f983ddbbe30a3f21aefbc9b6aef1a58dedc3ad222d746
 - id: demo-circle-03-free0
   path: free/demo-circle-03-free0.mcap
   object: circle
@@ -1569,11 +3678,11 @@ flights:
     instance_index: 3
     instance_seed: 3842683572
     free:
-      frames: 30
+      frames: 12
       frame_period_ns: 200000000
-      hover_frames: 4
-      target_size_px: [170.0, 290.0]
-      offset_sigma_px: [120.0, 70.0]
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
       offset_max_px: [380.0, 220.0]
       drift_px: 3.0
       azimuth_jitter_rad: 0.3
@@ -1593,45 +3702,8 @@ flights:
       ambient: [0.15, 0.35]
       shadow_size_px: 1024
       multisamples: 0
-  frames: 30
-  sha256: d5b1480dbb55614042f3593cbf64dd52d9eb38ce468b48a1213e550f751e397c
-- id: demo-circle-03-free1
-  path: free/demo-circle-03-free1.mcap
-  object: circle
-  instance: circle-03
-  kind: free-flight
-  split: train
-  seed: 1427543905
-  params:
-    instance_index: 3
-    instance_seed: 3842683572
-    free:
-      frames: 30
-      frame_period_ns: 200000000
-      hover_frames: 4
-      target_size_px: [170.0, 290.0]
-      offset_sigma_px: [120.0, 70.0]
-      offset_max_px: [380.0, 220.0]
-      drift_px: 3.0
-      azimuth_jitter_rad: 0.3
-      roll_jitter_rad: 0.03
-    capture:
-      jpeg_quality: [80, 92]
-      noise_sigma: [1.0, 4.0]
-      distort: true
-      masks: false
-    scene:
-      clutter_min: 3
-      clutter_max: 8
-      clutter_radius_m: [0.26, 0.75]
-      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
-      pitch_rad: [0.5235987755982988, 0.8726646259971648]
-      light_diffuse: [0.45, 0.9]
-      ambient: [0.15, 0.35]
-      shadow_size_px: 1024
-      multisamples: 0
-  frames: 30
-  sha256: 5bd5ca890e098316c304a140c580014d4c4bf4fc59376170dea05addd8f9a075
+  frames: 12
+  sha256: a1fb2533510672e917050f51330c72ebe106683d26150b528b0dd0dd266fec18
 - id: demo-circle-04-free0
   path: free/demo-circle-04-free0.mcap
   object: circle
@@ -1643,11 +3715,11 @@ flights:
     instance_index: 4
     instance_seed: 1670527063
     free:
-      frames: 30
+      frames: 12
       frame_period_ns: 200000000
-      hover_frames: 4
-      target_size_px: [170.0, 290.0]
-      offset_sigma_px: [120.0, 70.0]
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
       offset_max_px: [380.0, 220.0]
       drift_px: 3.0
       azimuth_jitter_rad: 0.3
@@ -1667,61 +3739,24 @@ flights:
       ambient: [0.15, 0.35]
       shadow_size_px: 1024
       multisamples: 0
-  frames: 30
-  sha256: 97fb75e34a0fcf517b3ea6199693bcb37a7a714eecb2944ee9f3b9456ba7d4be
-- id: demo-circle-04-free1
-  path: free/demo-circle-04-free1.mcap
-  object: circle
-  instance: circle-04
-  kind: free-flight
-  split: train
-  seed: 935472883
-  params:
-    instance_index: 4
-    instance_seed: 1670527063
-    free:
-      frames: 30
-      frame_period_ns: 200000000
-      hover_frames: 4
-      target_size_px: [170.0, 290.0]
-      offset_sigma_px: [120.0, 70.0]
-      offset_max_px: [380.0, 220.0]
-      drift_px: 3.0
-      azimuth_jitter_rad: 0.3
-      roll_jitter_rad: 0.03
-    capture:
-      jpeg_quality: [80, 92]
-      noise_sigma: [1.0, 4.0]
-      distort: true
-      masks: false
-    scene:
-      clutter_min: 3
-      clutter_max: 8
-      clutter_radius_m: [0.26, 0.75]
-      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
-      pitch_rad: [0.5235987755982988, 0.8726646259971648]
-      light_diffuse: [0.45, 0.9]
-      ambient: [0.15, 0.35]
-      shadow_size_px: 1024
-      multisamples: 0
-  frames: 30
-  sha256: 805bcb666762cf71c878e8280da2a16a095363d4aa37a14f45496eb3e82ee2fb
+  frames: 12
+  sha256: cf2da8c2f942e62934dcd1a1008e4be41527ba5d88a9f83e4a0dcd816485e024
 - id: demo-circle-05-free0
   path: free/demo-circle-05-free0.mcap
   object: circle
   instance: circle-05
   kind: free-flight
-  split: val
+  split: train
   seed: 2649906692
   params:
     instance_index: 5
     instance_seed: 3608231367
     free:
-      frames: 30
+      frames: 12
       frame_period_ns: 200000000
-      hover_frames: 4
-      target_size_px: [170.0, 290.0]
-      offset_sigma_px: [120.0, 70.0]
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
       offset_max_px: [380.0, 220.0]
       drift_px: 3.0
       azimuth_jitter_rad: 0.3
@@ -1741,61 +3776,24 @@ flights:
       ambient: [0.15, 0.35]
       shadow_size_px: 1024
       multisamples: 0
-  frames: 30
-  sha256: 7933abc66262f02617e1895fcba48a3cc424043526bc691050cb1bf202fef61e
-- id: demo-circle-05-free1
-  path: free/demo-circle-05-free1.mcap
-  object: circle
-  instance: circle-05
-  kind: free-flight
-  split: val
-  seed: 3653490071
-  params:
-    instance_index: 5
-    instance_seed: 3608231367
-    free:
-      frames: 30
-      frame_period_ns: 200000000
-      hover_frames: 4
-      target_size_px: [170.0, 290.0]
-      offset_sigma_px: [120.0, 70.0]
-      offset_max_px: [380.0, 220.0]
-      drift_px: 3.0
-      azimuth_jitter_rad: 0.3
-      roll_jitter_rad: 0.03
-    capture:
-      jpeg_quality: [80, 92]
-      noise_sigma: [1.0, 4.0]
-      distort: true
-      masks: false
-    scene:
-      clutter_min: 3
-      clutter_max: 8
-      clutter_radius_m: [0.26, 0.75]
-      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
-      pitch_rad: [0.5235987755982988, 0.8726646259971648]
-      light_diffuse: [0.45, 0.9]
-      ambient: [0.15, 0.35]
-      shadow_size_px: 1024
-      multisamples: 0
-  frames: 30
-  sha256: 6f4a0dc3c001c1547bf5c9e8bbec44ff377cb3d22b119b53b897dec3e096c977
+  frames: 12
+  sha256: bf0d2de97a53269bc25c3ee4c13a4d6281dfd9420f794e10f8ff44072aa233f4
 - id: demo-circle-06-free0
   path: free/demo-circle-06-free0.mcap
   object: circle
   instance: circle-06
   kind: free-flight
-  split: test
+  split: train
   seed: 3646018527
   params:
     instance_index: 6
     instance_seed: 3276648838
     free:
-      frames: 30
+      frames: 12
       frame_period_ns: 200000000
-      hover_frames: 4
-      target_size_px: [170.0, 290.0]
-      offset_sigma_px: [120.0, 70.0]
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
       offset_max_px: [380.0, 220.0]
       drift_px: 3.0
       azimuth_jitter_rad: 0.3
@@ -1815,61 +3813,24 @@ flights:
       ambient: [0.15, 0.35]
       shadow_size_px: 1024
       multisamples: 0
-  frames: 30
-  sha256: 928be21ffed93c2c4b6c4a20a7345c1b7b697cc325a2f952af7361c19dde6e67
-- id: demo-circle-06-free1
-  path: free/demo-circle-06-free1.mcap
-  object: circle
-  instance: circle-06
-  kind: free-flight
-  split: test
-  seed: 1736789741
-  params:
-    instance_index: 6
-    instance_seed: 3276648838
-    free:
-      frames: 30
-      frame_period_ns: 200000000
-      hover_frames: 4
-      target_size_px: [170.0, 290.0]
-      offset_sigma_px: [120.0, 70.0]
-      offset_max_px: [380.0, 220.0]
-      drift_px: 3.0
-      azimuth_jitter_rad: 0.3
-      roll_jitter_rad: 0.03
-    capture:
-      jpeg_quality: [80, 92]
-      noise_sigma: [1.0, 4.0]
-      distort: true
-      masks: false
-    scene:
-      clutter_min: 3
-      clutter_max: 8
-      clutter_radius_m: [0.26, 0.75]
-      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
-      pitch_rad: [0.5235987755982988, 0.8726646259971648]
-      light_diffuse: [0.45, 0.9]
-      ambient: [0.15, 0.35]
-      shadow_size_px: 1024
-      multisamples: 0
-  frames: 30
-  sha256: 2b78e5c146c2b3f869798ab803208fdbbcd33ffa08c5e8f384e61c34e194100a
+  frames: 12
+  sha256: ae2badec3ba3d04ebc83b6bd8441d8840018b6ca99e1570ad78faeca5bc80c95
 - id: demo-circle-07-free0
   path: free/demo-circle-07-free0.mcap
   object: circle
   instance: circle-07
   kind: free-flight
-  split: test
+  split: train
   seed: 4071315136
   params:
     instance_index: 7
     instance_seed: 184805226
     free:
-      frames: 30
+      frames: 12
       frame_period_ns: 200000000
-      hover_frames: 4
-      target_size_px: [170.0, 290.0]
-      offset_sigma_px: [120.0, 70.0]
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
       offset_max_px: [380.0, 220.0]
       drift_px: 3.0
       azimuth_jitter_rad: 0.3
@@ -1889,61 +3850,24 @@ flights:
       ambient: [0.15, 0.35]
       shadow_size_px: 1024
       multisamples: 0
-  frames: 30
-  sha256: 5808bd753132545964e176d3467bd75664584a5a5c84e8017b348166c46a279f
-- id: demo-circle-07-free1
-  path: free/demo-circle-07-free1.mcap
-  object: circle
-  instance: circle-07
-  kind: free-flight
-  split: test
-  seed: 610367365
-  params:
-    instance_index: 7
-    instance_seed: 184805226
-    free:
-      frames: 30
-      frame_period_ns: 200000000
-      hover_frames: 4
-      target_size_px: [170.0, 290.0]
-      offset_sigma_px: [120.0, 70.0]
-      offset_max_px: [380.0, 220.0]
-      drift_px: 3.0
-      azimuth_jitter_rad: 0.3
-      roll_jitter_rad: 0.03
-    capture:
-      jpeg_quality: [80, 92]
-      noise_sigma: [1.0, 4.0]
-      distort: true
-      masks: false
-    scene:
-      clutter_min: 3
-      clutter_max: 8
-      clutter_radius_m: [0.26, 0.75]
-      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
-      pitch_rad: [0.5235987755982988, 0.8726646259971648]
-      light_diffuse: [0.45, 0.9]
-      ambient: [0.15, 0.35]
-      shadow_size_px: 1024
-      multisamples: 0
-  frames: 30
-  sha256: e3904b027dc6c1c330c9d7eb2e402ed4629be8fddcf1a70df03cc21b647d1cef
+  frames: 12
+  sha256: 5dfcc4dfdcbb780b59dcca2d6a7083fe1edddd24a820bbaea25912af04441795
 - id: demo-circle-08-free0
   path: free/demo-circle-08-free0.mcap
   object: circle
   instance: circle-08
   kind: free-flight
-  split: test
+  split: train
   seed: 3780969134
   params:
     instance_index: 8
     instance_seed: 2022842883
     free:
-      frames: 30
+      frames: 12
       frame_period_ns: 200000000
-      hover_frames: 4
-      target_size_px: [170.0, 290.0]
-      offset_sigma_px: [120.0, 70.0]
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
       offset_max_px: [380.0, 220.0]
       drift_px: 3.0
       azimuth_jitter_rad: 0.3
@@ -1963,24 +3887,1282 @@ flights:
       ambient: [0.15, 0.35]
       shadow_size_px: 1024
       multisamples: 0
-  frames: 30
-  sha256: 23a7fdd55de5908c3e4cc6a9c358d4b70878e90aa2814c63f1f2c323e24e5877
-- id: demo-circle-08-free1
-  path: free/demo-circle-08-free1.mcap
+  frames: 12
+  sha256: 4341d185d51ac683fbd6d956074ac0a88a13a34e00072a72fdae3b3f0732f599
+- id: demo-circle-09-free0
+  path: free/demo-circle-09-free0.mcap
   object: circle
-  instance: circle-08
+  instance: circle-09
+  kind: free-flight
+  split: train
+  seed: 1800045499
+  params:
+    instance_index: 9
+    instance_seed: 3910515437
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: 0f735ff8f4bc23892ffaf1c07db42183bf255a75515f1c6138e8755808d84644
+- id: demo-circle-10-free0
+  path: free/demo-circle-10-free0.mcap
+  object: circle
+  instance: circle-10
+  kind: free-flight
+  split: train
+  seed: 1723426128
+  params:
+    instance_index: 10
+    instance_seed: 898635748
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: 1963f1aa300f7eb41c6540e2993f0895d715d49be7d7ce64a94e0cda45645954
+- id: demo-circle-11-free0
+  path: free/demo-circle-11-free0.mcap
+  object: circle
+  instance: circle-11
+  kind: free-flight
+  split: train
+  seed: 2948178082
+  params:
+    instance_index: 11
+    instance_seed: 3592826079
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: 77ae806561b947c2e0a55dc5d69767186a57c61735ddd970c38e2a2395e653c9
+- id: demo-circle-12-free0
+  path: free/demo-circle-12-free0.mcap
+  object: circle
+  instance: circle-12
+  kind: free-flight
+  split: train
+  seed: 2297850113
+  params:
+    instance_index: 12
+    instance_seed: 617897263
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: 4196df53918d89b951cad4d52a951fbefcf35a42c458f8794b7b41d18d6b5fa3
+- id: demo-circle-13-free0
+  path: free/demo-circle-13-free0.mcap
+  object: circle
+  instance: circle-13
+  kind: free-flight
+  split: train
+  seed: 2283334333
+  params:
+    instance_index: 13
+    instance_seed: 2720427543
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: 8afd89c232d06559c79062f6db7a479c4dada90edac3f69aab8efd5c553de5d5
+- id: demo-circle-14-free0
+  path: free/demo-circle-14-free0.mcap
+  object: circle
+  instance: circle-14
+  kind: free-flight
+  split: train
+  seed: 2688164883
+  params:
+    instance_index: 14
+    instance_seed: 4241437344
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: 96cbb1e1729312f9224ef03cd025f6feb1794ca1dae174ec085114732fcb3300
+- id: demo-circle-15-free0
+  path: free/demo-circle-15-free0.mcap
+  object: circle
+  instance: circle-15
+  kind: free-flight
+  split: train
+  seed: 3466020641
+  params:
+    instance_index: 15
+    instance_seed: 1595111868
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: 2515401f7945dc0bb41dbd6703a42ae9cdd52015c1e949bac44a65dcd02a2c38
+- id: demo-circle-16-free0
+  path: free/demo-circle-16-free0.mcap
+  object: circle
+  instance: circle-16
+  kind: free-flight
+  split: train
+  seed: 356169107
+  params:
+    instance_index: 16
+    instance_seed: 1123224023
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: 3c5d703946bcb7d7a5ba63a849158c2f83d80c3a03eb8923df8bb4e882cbe03e
+- id: demo-circle-17-free0
+  path: free/demo-circle-17-free0.mcap
+  object: circle
+  instance: circle-17
+  kind: free-flight
+  split: train
+  seed: 1757663748
+  params:
+    instance_index: 17
+    instance_seed: 1144490529
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: 5e8def63f23303559921f430285e41f5edfb291a8793367d2c7c98a8273ee4bf
+- id: demo-circle-18-free0
+  path: free/demo-circle-18-free0.mcap
+  object: circle
+  instance: circle-18
+  kind: free-flight
+  split: train
+  seed: 1625181119
+  params:
+    instance_index: 18
+    instance_seed: 628018005
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: 8306a98d4b374f8448dd8540fc7481dbb7884508f0095725fa8f38654626d830
+- id: demo-circle-19-free0
+  path: free/demo-circle-19-free0.mcap
+  object: circle
+  instance: circle-19
+  kind: free-flight
+  split: train
+  seed: 936595333
+  params:
+    instance_index: 19
+    instance_seed: 4085246292
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: 7e0a03f8de5b6878b2374c7cb8182807b17d95f7e1ae7ac819a092423620e105
+- id: demo-circle-20-free0
+  path: free/demo-circle-20-free0.mcap
+  object: circle
+  instance: circle-20
+  kind: free-flight
+  split: train
+  seed: 3381466461
+  params:
+    instance_index: 20
+    instance_seed: 4198043112
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: f156bc8e0d1d8b2345ad50b306996704b03e975fd0ef25b7410e74d09147ba78
+- id: demo-circle-21-free0
+  path: free/demo-circle-21-free0.mcap
+  object: circle
+  instance: circle-21
+  kind: free-flight
+  split: train
+  seed: 2955907209
+  params:
+    instance_index: 21
+    instance_seed: 2321835942
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: 57ab6d34637c5b3059472415ea520d622fb893ded1b86d30b09db0dd28facb85
+- id: demo-circle-22-free0
+  path: free/demo-circle-22-free0.mcap
+  object: circle
+  instance: circle-22
+  kind: free-flight
+  split: train
+  seed: 4126245342
+  params:
+    instance_index: 22
+    instance_seed: 2272484642
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: afa0da93231332215a7dd8d543caecb7dbb2c625d02abb4e1161658163798548
+- id: demo-circle-23-free0
+  path: free/demo-circle-23-free0.mcap
+  object: circle
+  instance: circle-23
+  kind: free-flight
+  split: train
+  seed: 2759744400
+  params:
+    instance_index: 23
+    instance_seed: 2462209636
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: d908724752d8a54c1ec08c7f81d5b00fba78c49c6502ea37ce385a6665594f06
+- id: demo-circle-24-free0
+  path: free/demo-circle-24-free0.mcap
+  object: circle
+  instance: circle-24
+  kind: free-flight
+  split: train
+  seed: 3093312786
+  params:
+    instance_index: 24
+    instance_seed: 2931719087
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: 8e48ef983012d015e3462baf9dc00e887527a07dcc895cad4274050dfc032993
+- id: demo-circle-25-free0
+  path: free/demo-circle-25-free0.mcap
+  object: circle
+  instance: circle-25
+  kind: free-flight
+  split: train
+  seed: 1453024810
+  params:
+    instance_index: 25
+    instance_seed: 2586136889
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: 2ec42550f27fbb537f0c9e10300f5e3f708e8655ed1c571bb0f054cffdfe242b
+- id: demo-circle-26-free0
+  path: free/demo-circle-26-free0.mcap
+  object: circle
+  instance: circle-26
+  kind: free-flight
+  split: train
+  seed: 3329005191
+  params:
+    instance_index: 26
+    instance_seed: 564774782
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: 7cb905c1ffa119ec23f12515f1fab309b36f1a63c4244e01535afede902c242a
+- id: demo-circle-27-free0
+  path: free/demo-circle-27-free0.mcap
+  object: circle
+  instance: circle-27
+  kind: free-flight
+  split: train
+  seed: 1512787468
+  params:
+    instance_index: 27
+    instance_seed: 1923880585
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: ce082c298d70cd122e904c76f6a3f1f5db141d3fef199babb4d1fe52f90b84bc
+- id: demo-circle-28-free0
+  path: free/demo-circle-28-free0.mcap
+  object: circle
+  instance: circle-28
+  kind: free-flight
+  split: train
+  seed: 1992084997
+  params:
+    instance_index: 28
+    instance_seed: 360519305
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: 69c73af50881965489b01ad750f622ecd6c72689f5c175badd66b848fb73453c
+- id: demo-circle-29-free0
+  path: free/demo-circle-29-free0.mcap
+  object: circle
+  instance: circle-29
+  kind: free-flight
+  split: train
+  seed: 1255978736
+  params:
+    instance_index: 29
+    instance_seed: 3216661420
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: a3c6015db4134fd1e995b325307c855b5a4e4ce352d173bb270da05ee36cd1ad
+- id: demo-circle-30-free0
+  path: free/demo-circle-30-free0.mcap
+  object: circle
+  instance: circle-30
+  kind: free-flight
+  split: train
+  seed: 2582543112
+  params:
+    instance_index: 30
+    instance_seed: 1841964142
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: 279deaa07ba231ca5f892f972be13d829fa53227adfce8ed7e022a0ad71a25b4
+- id: demo-circle-31-free0
+  path: free/demo-circle-31-free0.mcap
+  object: circle
+  instance: circle-31
+  kind: free-flight
+  split: train
+  seed: 1043533292
+  params:
+    instance_index: 31
+    instance_seed: 2389849702
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: 951b292543d68208fe157b60c36f1238b4eb2b40995c832e8284225f5fb27ef8
+- id: demo-circle-32-free0
+  path: free/demo-circle-32-free0.mcap
+  object: circle
+  instance: circle-32
+  kind: free-flight
+  split: train
+  seed: 2700640929
+  params:
+    instance_index: 32
+    instance_seed: 2454611994
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: e1cd0e47034fbc52de8aa857010217b292a222e299a5d6463b1ccacb57d2b319
+- id: demo-circle-33-free0
+  path: free/demo-circle-33-free0.mcap
+  object: circle
+  instance: circle-33
+  kind: free-flight
+  split: train
+  seed: 1066655376
+  params:
+    instance_index: 33
+    instance_seed: 1195703528
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: f9bf8b57a56c93a00c3cf3aeaf35705178129a1d569c080cacf6c5960f5bb07e
+- id: demo-circle-34-free0
+  path: free/demo-circle-34-free0.mcap
+  object: circle
+  instance: circle-34
+  kind: free-flight
+  split: train
+  seed: 3559988812
+  params:
+    instance_index: 34
+    instance_seed: 2442890036
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: 3c46468e0e93bf7bebf3a507a4df5a4e341324332f1eb952022b924b84418e47
+- id: demo-circle-35-free0
+  path: free/demo-circle-35-free0.mcap
+  object: circle
+  instance: circle-35
+  kind: free-flight
+  split: train
+  seed: 2754402590
+  params:
+    instance_index: 35
+    instance_seed: 1987368352
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: d2755870ca2884d15b8683d452a80f4ee6f37c5d02bc379411fc4dc2abc30268
+- id: demo-circle-36-free0
+  path: free/demo-circle-36-free0.mcap
+  object: circle
+  instance: circle-36
+  kind: free-flight
+  split: train
+  seed: 3262727466
+  params:
+    instance_index: 36
+    instance_seed: 1975300362
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: a88a475fda66a7f27984a2b6ae08ba51fb058f153839d71ee86b1d6c5eb3e85d
+- id: demo-circle-37-free0
+  path: free/demo-circle-37-free0.mcap
+  object: circle
+  instance: circle-37
+  kind: free-flight
+  split: train
+  seed: 1982487125
+  params:
+    instance_index: 37
+    instance_seed: 4156301513
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: 5110f74bff0c4496d7dc50bdbb5cc0236d34058630dc8c742a26537ba75a7982
+- id: demo-circle-38-free0
+  path: free/demo-circle-38-free0.mcap
+  object: circle
+  instance: circle-38
+  kind: free-flight
+  split: train
+  seed: 3856267614
+  params:
+    instance_index: 38
+    instance_seed: 2100181339
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: a6add19f40ba26cd87646af02fb255f008cb53ea98c2cd5a6ca32be66865f86f
+- id: demo-circle-39-free0
+  path: free/demo-circle-39-free0.mcap
+  object: circle
+  instance: circle-39
+  kind: free-flight
+  split: train
+  seed: 4144705437
+  params:
+    instance_index: 39
+    instance_seed: 3133246557
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: ecb52b7f2bdc07ed6034c4c623bcce58e61ad95430b698c0a5bda5ea78af390c
+- id: demo-circle-40-free0
+  path: free/demo-circle-40-free0.mcap
+  object: circle
+  instance: circle-40
+  kind: free-flight
+  split: val
+  seed: 2635615103
+  params:
+    instance_index: 40
+    instance_seed: 751238784
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: c73990a5c14fe2d4e19436e0c7de8bf0d2be764097e7bb8b66c7dcfe46e3a48b
+- id: demo-circle-41-free0
+  path: free/demo-circle-41-free0.mcap
+  object: circle
+  instance: circle-41
+  kind: free-flight
+  split: val
+  seed: 3928506573
+  params:
+    instance_index: 41
+    instance_seed: 145448507
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: bcb2ccbd743041a586b9c501d92fe6863e0ca16d44e8d87967391c033c917e4e
+- id: demo-circle-42-free0
+  path: free/demo-circle-42-free0.mcap
+  object: circle
+  instance: circle-42
+  kind: free-flight
+  split: val
+  seed: 797888127
+  params:
+    instance_index: 42
+    instance_seed: 3896973400
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: ee7daacd73e43242510bda69aa5205bd9063a39a096dddafd026531f47365fca
+- id: demo-circle-43-free0
+  path: free/demo-circle-43-free0.mcap
+  object: circle
+  instance: circle-43
   kind: free-flight
   split: test
-  seed: 2890400965
+  seed: 2733060408
   params:
-    instance_index: 8
-    instance_seed: 2022842883
+    instance_index: 43
+    instance_seed: 4072990479
     free:
-      frames: 30
+      frames: 12
       frame_period_ns: 200000000
-      hover_frames: 4
-      target_size_px: [170.0, 290.0]
-      offset_sigma_px: [120.0, 70.0]
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
       offset_max_px: [380.0, 220.0]
       drift_px: 3.0
       azimuth_jitter_rad: 0.3
@@ -2000,8 +5182,156 @@ flights:
       ambient: [0.15, 0.35]
       shadow_size_px: 1024
       multisamples: 0
-  frames: 30
-  sha256: c968a8fd99e4de288ec3d0732339f6bf127e0c334abd2a14212f7574acdd4726
+  frames: 12
+  sha256: 418270938f55c546ebc05c2006ee36fabddaaae7bbdd6e207bdc93720ad288f7
+- id: demo-circle-44-free0
+  path: free/demo-circle-44-free0.mcap
+  object: circle
+  instance: circle-44
+  kind: free-flight
+  split: test
+  seed: 3442666261
+  params:
+    instance_index: 44
+    instance_seed: 1467129153
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: 9757d8a7c6eadc504b07102e743a64c0027da84351670b16da97d979e29b495e
+- id: demo-circle-45-free0
+  path: free/demo-circle-45-free0.mcap
+  object: circle
+  instance: circle-45
+  kind: free-flight
+  split: test
+  seed: 343510437
+  params:
+    instance_index: 45
+    instance_seed: 1286091339
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: 451081904539554a4c50e11735d65c91eb54c4c1cccee0729652d9765ae4802c
+- id: demo-circle-46-free0
+  path: free/demo-circle-46-free0.mcap
+  object: circle
+  instance: circle-46
+  kind: free-flight
+  split: test
+  seed: 693524471
+  params:
+    instance_index: 46
+    instance_seed: 2648089133
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: 86ba32c36a388a9239b8175f15ecbf0812faf09aa43591299c0c1c9f5ed44ee8
+- id: demo-circle-47-free0
+  path: free/demo-circle-47-free0.mcap
+  object: circle
+  instance: circle-47
+  kind: free-flight
+  split: test
+  seed: 3980321076
+  params:
+    instance_index: 47
+    instance_seed: 4058835499
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: ba55c0d6324c21ea1306b0338b311be6cf94df65efa5096bc77a3810c222d50f
 - id: demo-rectangle-00-free0
   path: free/demo-rectangle-00-free0.mcap
   object: rectangle
@@ -2013,11 +5343,11 @@ flights:
     instance_index: 0
     instance_seed: 2613022947
     free:
-      frames: 30
+      frames: 12
       frame_period_ns: 200000000
-      hover_frames: 4
-      target_size_px: [170.0, 290.0]
-      offset_sigma_px: [120.0, 70.0]
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
       offset_max_px: [380.0, 220.0]
       drift_px: 3.0
       azimuth_jitter_rad: 0.3
@@ -2037,45 +5367,8 @@ flights:
       ambient: [0.15, 0.35]
       shadow_size_px: 1024
       multisamples: 0
-  frames: 30
-  sha256: 35943bcaa867df6861953311636eee552591c0074377ecb1676c25160ace9406
-- id: demo-rectangle-00-free1
-  path: free/demo-rectangle-00-free1.mcap
-  object: rectangle
-  instance: rectangle-00
-  kind: free-flight
-  split: train
-  seed: 1696165796
-  params:
-    instance_index: 0
-    instance_seed: 2613022947
-    free:
-      frames: 30
-      frame_period_ns: 200000000
-      hover_frames: 4
-      target_size_px: [170.0, 290.0]
-      offset_sigma_px: [120.0, 70.0]
-      offset_max_px: [380.0, 220.0]
-      drift_px: 3.0
-      azimuth_jitter_rad: 0.3
-      roll_jitter_rad: 0.03
-    capture:
-      jpeg_quality: [80, 92]
-      noise_sigma: [1.0, 4.0]
-      distort: true
-      masks: false
-    scene:
-      clutter_min: 3
-      clutter_max: 8
-      clutter_radius_m: [0.26, 0.75]
-      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
-      pitch_rad: [0.5235987755982988, 0.8726646259971648]
-      light_diffuse: [0.45, 0.9]
-      ambient: [0.15, 0.35]
-      shadow_size_px: 1024
-      multisamples: 0
-  frames: 30
-  sha256: 5dab5ca3d2a8139227dc96a8b1124f9f8196b8bda29c60c217d74a5f6e69e7ac
+  frames: 12
+  sha256: 128c25dd3d10f4812cb4e3eefeecfd61280eb57f38e494b805dbcbddf0d1d84b
 - id: demo-rectangle-01-free0
   path: free/demo-rectangle-01-free0.mcap
   object: rectangle
@@ -2087,11 +5380,11 @@ flights:
     instance_index: 1
     instance_seed: 3679268941
     free:
-      frames: 30
+      frames: 12
       frame_period_ns: 200000000
-      hover_frames: 4
-      target_size_px: [170.0, 290.0]
-      offset_sigma_px: [120.0, 70.0]
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
       offset_max_px: [380.0, 220.0]
       drift_px: 3.0
       azimuth_jitter_rad: 0.3
@@ -2111,45 +5404,8 @@ flights:
       ambient: [0.15, 0.35]
       shadow_size_px: 1024
       multisamples: 0
-  frames: 30
-  sha256: 390c083fa55c61d46ddd597b6961895b62f6f0e792ae6369d077825da6c5c34c
-- id: demo-rectangle-01-free1
-  path: free/demo-rectangle-01-free1.mcap
-  object: rectangle
-  instance: rectangle-01
-  kind: free-flight
-  split: train
-  seed: 2342903023
-  params:
-    instance_index: 1
-    instance_seed: 3679268941
-    free:
-      frames: 30
-      frame_period_ns: 200000000
-      hover_frames: 4
-      target_size_px: [170.0, 290.0]
-      offset_sigma_px: [120.0, 70.0]
-      offset_max_px: [380.0, 220.0]
-      drift_px: 3.0
-      azimuth_jitter_rad: 0.3
-      roll_jitter_rad: 0.03
-    capture:
-      jpeg_quality: [80, 92]
-      noise_sigma: [1.0, 4.0]
-      distort: true
-      masks: false
-    scene:
-      clutter_min: 3
-      clutter_max: 8
-      clutter_radius_m: [0.26, 0.75]
-      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
-      pitch_rad: [0.5235987755982988, 0.8726646259971648]
-      light_diffuse: [0.45, 0.9]
-      ambient: [0.15, 0.35]
-      shadow_size_px: 1024
-      multisamples: 0
-  frames: 30
-  sha256: f671efe5cedfe4dfa813354c49ffcc69ddd6f113c878c0597b2bd6ea6e7d6b77
+  frames: 12
+  sha256: e72d8b798c29b6e12cfab71f0ba08a4091934cc741cbd96c930f72585c74c8a1
 - id: demo-rectangle-02-free0
   path: free/demo-rectangle-02-free0.mcap
   object: rectangle
@@ -2161,11 +5417,11 @@ flights:
     instance_index: 2
     instance_seed: 3170341645
     free:
-      frames: 30
+      frames: 12
       frame_period_ns: 200000000
-      hover_frames: 4
-      target_size_px: [170.0, 290.0]
-      offset_sigma_px: [120.0, 70.0]
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
       offset_max_px: [380.0, 220.0]
       drift_px: 3.0
       azimuth_jitter_rad: 0.3
@@ -2185,45 +5441,8 @@ flights:
       ambient: [0.15, 0.35]
       shadow_size_px: 1024
       multisamples: 0
-  frames: 30
-  sha256: 496381bd9dca79ffbcc2ac3d320ca4d2f84a4f93c1c763ec56bbb169e551d469
-- id: demo-rectangle-02-free1
-  path: free/demo-rectangle-02-free1.mcap
-  object: rectangle
-  instance: rectangle-02
-  kind: free-flight
-  split: train
-  seed: 1112241321
-  params:
-    instance_index: 2
-    instance_seed: 3170341645
-    free:
-      frames: 30
-      frame_period_ns: 200000000
-      hover_frames: 4
-      target_size_px: [170.0, 290.0]
-      offset_sigma_px: [120.0, 70.0]
-      offset_max_px: [380.0, 220.0]
-      drift_px: 3.0
-      azimuth_jitter_rad: 0.3
-      roll_jitter_rad: 0.03
-    capture:
-      jpeg_quality: [80, 92]
-      noise_sigma: [1.0, 4.0]
-      distort: true
-      masks: false
-    scene:
-      clutter_min: 3
-      clutter_max: 8
-      clutter_radius_m: [0.26, 0.75]
-      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
-      pitch_rad: [0.5235987755982988, 0.8726646259971648]
-      light_diffuse: [0.45, 0.9]
-      ambient: [0.15, 0.35]
-      shadow_size_px: 1024
-      multisamples: 0
-  frames: 30
-  sha256: ceb0e19c18490a29bc1903b6aaeac6c4da81cf84880d003e39882f30b9d75557
+  frames: 12
+  sha256: 27d7ad2f047df7f3ac7b17085f81b3e72528c3eb6ecb76e4bd8f17cd1eb579e8
 - id: demo-rectangle-03-free0
   path: free/demo-rectangle-03-free0.mcap
   object: rectangle
@@ -2235,11 +5454,11 @@ flights:
     instance_index: 3
     instance_seed: 2997468713
     free:
-      frames: 30
+      frames: 12
       frame_period_ns: 200000000
-      hover_frames: 4
-      target_size_px: [170.0, 290.0]
-      offset_sigma_px: [120.0, 70.0]
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
       offset_max_px: [380.0, 220.0]
       drift_px: 3.0
       azimuth_jitter_rad: 0.3
@@ -2259,45 +5478,8 @@ flights:
       ambient: [0.15, 0.35]
       shadow_size_px: 1024
       multisamples: 0
-  frames: 30
-  sha256: 6cdb67047e06bffe2a4e90b3d3c5b5a4fe18c3cc7fe07a91c2fdb03122cf7a9e
-- id: demo-rectangle-03-free1
-  path: free/demo-rectangle-03-free1.mcap
-  object: rectangle
-  instance: rectangle-03
-  kind: free-flight
-  split: train
-  seed: 3362554278
-  params:
-    instance_index: 3
-    instance_seed: 2997468713
-    free:
-      frames: 30
-      frame_period_ns: 200000000
-      hover_frames: 4
-      target_size_px: [170.0, 290.0]
-      offset_sigma_px: [120.0, 70.0]
-      offset_max_px: [380.0, 220.0]
-      drift_px: 3.0
-      azimuth_jitter_rad: 0.3
-      roll_jitter_rad: 0.03
-    capture:
-      jpeg_quality: [80, 92]
-      noise_sigma: [1.0, 4.0]
-      distort: true
-      masks: false
-    scene:
-      clutter_min: 3
-      clutter_max: 8
-      clutter_radius_m: [0.26, 0.75]
-      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
-      pitch_rad: [0.5235987755982988, 0.8726646259971648]
-      light_diffuse: [0.45, 0.9]
-      ambient: [0.15, 0.35]
-      shadow_size_px: 1024
-      multisamples: 0
-  frames: 30
-  sha256: 8762eb1d839c6d900d62e100cbf4586d96c24577892ff729cf8d116e78ea9bb4
+  frames: 12
+  sha256: 5cf644e01053f0d3e9f7cb8b6295dbcf1f13734e213be683e838aadb918ca72e
 - id: demo-rectangle-04-free0
   path: free/demo-rectangle-04-free0.mcap
   object: rectangle
@@ -2309,11 +5491,11 @@ flights:
     instance_index: 4
     instance_seed: 2298030710
     free:
-      frames: 30
+      frames: 12
       frame_period_ns: 200000000
-      hover_frames: 4
-      target_size_px: [170.0, 290.0]
-      offset_sigma_px: [120.0, 70.0]
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
       offset_max_px: [380.0, 220.0]
       drift_px: 3.0
       azimuth_jitter_rad: 0.3
@@ -2333,61 +5515,24 @@ flights:
       ambient: [0.15, 0.35]
       shadow_size_px: 1024
       multisamples: 0
-  frames: 30
-  sha256: c8da035fca941cf66b7e74bd2f16321fc2edd10681eb3bba8110cd1d1b247f23
-- id: demo-rectangle-04-free1
-  path: free/demo-rectangle-04-free1.mcap
-  object: rectangle
-  instance: rectangle-04
-  kind: free-flight
-  split: train
-  seed: 1803735978
-  params:
-    instance_index: 4
-    instance_seed: 2298030710
-    free:
-      frames: 30
-      frame_period_ns: 200000000
-      hover_frames: 4
-      target_size_px: [170.0, 290.0]
-      offset_sigma_px: [120.0, 70.0]
-      offset_max_px: [380.0, 220.0]
-      drift_px: 3.0
-      azimuth_jitter_rad: 0.3
-      roll_jitter_rad: 0.03
-    capture:
-      jpeg_quality: [80, 92]
-      noise_sigma: [1.0, 4.0]
-      distort: true
-      masks: false
-    scene:
-      clutter_min: 3
-      clutter_max: 8
-      clutter_radius_m: [0.26, 0.75]
-      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
-      pitch_rad: [0.5235987755982988, 0.8726646259971648]
-      light_diffuse: [0.45, 0.9]
-      ambient: [0.15, 0.35]
-      shadow_size_px: 1024
-      multisamples: 0
-  frames: 30
-  sha256: fd9ef70a5f37f2f6b07a3fd9b24b560094d5c4e699ce8d28d1772ca165a36875
+  frames: 12
+  sha256: 4c73637d35e0b2afba5683fabba52bb60e1a1324da092932871dd736aeff99df
 - id: demo-rectangle-05-free0
   path: free/demo-rectangle-05-free0.mcap
   object: rectangle
   instance: rectangle-05
   kind: free-flight
-  split: val
+  split: train
   seed: 3308103480
   params:
     instance_index: 5
     instance_seed: 2975998657
     free:
-      frames: 30
+      frames: 12
       frame_period_ns: 200000000
-      hover_frames: 4
-      target_size_px: [170.0, 290.0]
-      offset_sigma_px: [120.0, 70.0]
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
       offset_max_px: [380.0, 220.0]
       drift_px: 3.0
       azimuth_jitter_rad: 0.3
@@ -2407,61 +5552,24 @@ flights:
       ambient: [0.15, 0.35]
       shadow_size_px: 1024
       multisamples: 0
-  frames: 30
-  sha256: ccf94c0bfd36c3a0b58346f4d2bebe644627f3ec7ecb6678650d6f171ed9b23c
-- id: demo-rectangle-05-free1
-  path: free/demo-rectangle-05-free1.mcap
-  object: rectangle
-  instance: rectangle-05
-  kind: free-flight
-  split: val
-  seed: 995968689
-  params:
-    instance_index: 5
-    instance_seed: 2975998657
-    free:
-      frames: 30
-      frame_period_ns: 200000000
-      hover_frames: 4
-      target_size_px: [170.0, 290.0]
-      offset_sigma_px: [120.0, 70.0]
-      offset_max_px: [380.0, 220.0]
-      drift_px: 3.0
-      azimuth_jitter_rad: 0.3
-      roll_jitter_rad: 0.03
-    capture:
-      jpeg_quality: [80, 92]
-      noise_sigma: [1.0, 4.0]
-      distort: true
-      masks: false
-    scene:
-      clutter_min: 3
-      clutter_max: 8
-      clutter_radius_m: [0.26, 0.75]
-      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
-      pitch_rad: [0.5235987755982988, 0.8726646259971648]
-      light_diffuse: [0.45, 0.9]
-      ambient: [0.15, 0.35]
-      shadow_size_px: 1024
-      multisamples: 0
-  frames: 30
-  sha256: 0d00a3bfb073ddf62cfa2e5dcc2505fe61fcb4ce5911f126533b769fb1244417
+  frames: 12
+  sha256: 10c1b269b18ecb0ae2e291177fa67a8679f09c34ef269cf066e84ec9a9b69b10
 - id: demo-rectangle-06-free0
   path: free/demo-rectangle-06-free0.mcap
   object: rectangle
   instance: rectangle-06
   kind: free-flight
-  split: test
+  split: train
   seed: 2567764264
   params:
     instance_index: 6
     instance_seed: 1912161888
     free:
-      frames: 30
+      frames: 12
       frame_period_ns: 200000000
-      hover_frames: 4
-      target_size_px: [170.0, 290.0]
-      offset_sigma_px: [120.0, 70.0]
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
       offset_max_px: [380.0, 220.0]
       drift_px: 3.0
       azimuth_jitter_rad: 0.3
@@ -2481,61 +5589,24 @@ flights:
       ambient: [0.15, 0.35]
       shadow_size_px: 1024
       multisamples: 0
-  frames: 30
-  sha256: 0dce3ea1348571a10f9758675e81b86cd2c4772c29d33ca88d13cbc2b1348521
-- id: demo-rectangle-06-free1
-  path: free/demo-rectangle-06-free1.mcap
-  object: rectangle
-  instance: rectangle-06
-  kind: free-flight
-  split: test
-  seed: 3408303724
-  params:
-    instance_index: 6
-    instance_seed: 1912161888
-    free:
-      frames: 30
-      frame_period_ns: 200000000
-      hover_frames: 4
-      target_size_px: [170.0, 290.0]
-      offset_sigma_px: [120.0, 70.0]
-      offset_max_px: [380.0, 220.0]
-      drift_px: 3.0
-      azimuth_jitter_rad: 0.3
-      roll_jitter_rad: 0.03
-    capture:
-      jpeg_quality: [80, 92]
-      noise_sigma: [1.0, 4.0]
-      distort: true
-      masks: false
-    scene:
-      clutter_min: 3
-      clutter_max: 8
-      clutter_radius_m: [0.26, 0.75]
-      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
-      pitch_rad: [0.5235987755982988, 0.8726646259971648]
-      light_diffuse: [0.45, 0.9]
-      ambient: [0.15, 0.35]
-      shadow_size_px: 1024
-      multisamples: 0
-  frames: 30
-  sha256: f7ecb3eaea7c7402d3619be865c8fac78bcb6e92c97b5c05628df70ccafa6073
+  frames: 12
+  sha256: 1defcd9a15796820e8cae9d13feb1e707172db09fe2332d1cae10b6d57f73b09
 - id: demo-rectangle-07-free0
   path: free/demo-rectangle-07-free0.mcap
   object: rectangle
   instance: rectangle-07
   kind: free-flight
-  split: test
+  split: train
   seed: 939840058
   params:
     instance_index: 7
     instance_seed: 2829527381
     free:
-      frames: 30
+      frames: 12
       frame_period_ns: 200000000
-      hover_frames: 4
-      target_size_px: [170.0, 290.0]
-      offset_sigma_px: [120.0, 70.0]
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
       offset_max_px: [380.0, 220.0]
       drift_px: 3.0
       azimuth_jitter_rad: 0.3
@@ -2555,61 +5626,24 @@ flights:
       ambient: [0.15, 0.35]
       shadow_size_px: 1024
       multisamples: 0
-  frames: 30
-  sha256: 951c0da41323f658de4c8c2775775e71cb4897e48443bf82bc4a8a8f63cac7b3
-- id: demo-rectangle-07-free1
-  path: free/demo-rectangle-07-free1.mcap
-  object: rectangle
-  instance: rectangle-07
-  kind: free-flight
-  split: test
-  seed: 3586081752
-  params:
-    instance_index: 7
-    instance_seed: 2829527381
-    free:
-      frames: 30
-      frame_period_ns: 200000000
-      hover_frames: 4
-      target_size_px: [170.0, 290.0]
-      offset_sigma_px: [120.0, 70.0]
-      offset_max_px: [380.0, 220.0]
-      drift_px: 3.0
-      azimuth_jitter_rad: 0.3
-      roll_jitter_rad: 0.03
-    capture:
-      jpeg_quality: [80, 92]
-      noise_sigma: [1.0, 4.0]
-      distort: true
-      masks: false
-    scene:
-      clutter_min: 3
-      clutter_max: 8
-      clutter_radius_m: [0.26, 0.75]
-      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
-      pitch_rad: [0.5235987755982988, 0.8726646259971648]
-      light_diffuse: [0.45, 0.9]
-      ambient: [0.15, 0.35]
-      shadow_size_px: 1024
-      multisamples: 0
-  frames: 30
-  sha256: b5f6f52b219f0b2ef77ad1296d3935b00fc877856934f0cb7ca05cefdbef633d
+  frames: 12
+  sha256: d7130dd2361856cad72f4d19144709e6189d4213a0919fdb5dd29c0ea7218101
 - id: demo-rectangle-08-free0
   path: free/demo-rectangle-08-free0.mcap
   object: rectangle
   instance: rectangle-08
   kind: free-flight
-  split: test
+  split: train
   seed: 674830169
   params:
     instance_index: 8
     instance_seed: 1513406984
     free:
-      frames: 30
+      frames: 12
       frame_period_ns: 200000000
-      hover_frames: 4
-      target_size_px: [170.0, 290.0]
-      offset_sigma_px: [120.0, 70.0]
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
       offset_max_px: [380.0, 220.0]
       drift_px: 3.0
       azimuth_jitter_rad: 0.3
@@ -2629,24 +5663,1282 @@ flights:
       ambient: [0.15, 0.35]
       shadow_size_px: 1024
       multisamples: 0
-  frames: 30
-  sha256: a0aeb4f1adac122dab86174fe427afe232fa48157bc7408c3e5006e793aa0bcc
-- id: demo-rectangle-08-free1
-  path: free/demo-rectangle-08-free1.mcap
+  frames: 12
+  sha256: ce16009f4054f04473beaed0aa34e13c3cb21c34175de626c4b17348f8b46663
+- id: demo-rectangle-09-free0
+  path: free/demo-rectangle-09-free0.mcap
   object: rectangle
-  instance: rectangle-08
+  instance: rectangle-09
+  kind: free-flight
+  split: train
+  seed: 1602196023
+  params:
+    instance_index: 9
+    instance_seed: 112866602
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: 7043c4438f2de080a6bed2737560d12134543457213bb530f2f8d011fca60443
+- id: demo-rectangle-10-free0
+  path: free/demo-rectangle-10-free0.mcap
+  object: rectangle
+  instance: rectangle-10
+  kind: free-flight
+  split: train
+  seed: 3247230071
+  params:
+    instance_index: 10
+    instance_seed: 4028328772
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: aaf66453d6583d98532d6f192254e9c7c73bcb393d390f8be46af556a0099da7
+- id: demo-rectangle-11-free0
+  path: free/demo-rectangle-11-free0.mcap
+  object: rectangle
+  instance: rectangle-11
+  kind: free-flight
+  split: train
+  seed: 415652182
+  params:
+    instance_index: 11
+    instance_seed: 2764162875
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: 1b2df7836c51b81868f40bbec442533aa45983325e27765206eaa2816bba5110
+- id: demo-rectangle-12-free0
+  path: free/demo-rectangle-12-free0.mcap
+  object: rectangle
+  instance: rectangle-12
+  kind: free-flight
+  split: train
+  seed: 3539330621
+  params:
+    instance_index: 12
+    instance_seed: 2212146841
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: 27d76b62e20496dd4b40055dde6558c766c9b9c1bc52bef65b23540537f53472
+- id: demo-rectangle-13-free0
+  path: free/demo-rectangle-13-free0.mcap
+  object: rectangle
+  instance: rectangle-13
+  kind: free-flight
+  split: train
+  seed: 278589915
+  params:
+    instance_index: 13
+    instance_seed: 1219174208
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: f94fea28e1d3c9916c6eac716ce2dc292b8c7cbe6d697ed9263ae5ecc9e58952
+- id: demo-rectangle-14-free0
+  path: free/demo-rectangle-14-free0.mcap
+  object: rectangle
+  instance: rectangle-14
+  kind: free-flight
+  split: train
+  seed: 2621425341
+  params:
+    instance_index: 14
+    instance_seed: 845058081
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: 7d68b6b561f88cb8f1ad5506ddd08adb418d849de79b623cb855cc38f4e54c2f
+- id: demo-rectangle-15-free0
+  path: free/demo-rectangle-15-free0.mcap
+  object: rectangle
+  instance: rectangle-15
+  kind: free-flight
+  split: train
+  seed: 1266660793
+  params:
+    instance_index: 15
+    instance_seed: 3304971268
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: da94b66f1bd2026da4dc77cb8fae100afe6923d50a42b21c5d44231be6a8d31b
+- id: demo-rectangle-16-free0
+  path: free/demo-rectangle-16-free0.mcap
+  object: rectangle
+  instance: rectangle-16
+  kind: free-flight
+  split: train
+  seed: 1042275264
+  params:
+    instance_index: 16
+    instance_seed: 643314579
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: 32dbbc1f8b9877209335eae0298a4845d0811b0760ac4fe1238f7942407bb1f7
+- id: demo-rectangle-17-free0
+  path: free/demo-rectangle-17-free0.mcap
+  object: rectangle
+  instance: rectangle-17
+  kind: free-flight
+  split: train
+  seed: 936742167
+  params:
+    instance_index: 17
+    instance_seed: 2420588202
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: 98da56167235d60791757043778a7f3550c50358651c8bb0857cf58726a617d2
+- id: demo-rectangle-18-free0
+  path: free/demo-rectangle-18-free0.mcap
+  object: rectangle
+  instance: rectangle-18
+  kind: free-flight
+  split: train
+  seed: 2275308765
+  params:
+    instance_index: 18
+    instance_seed: 453490645
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: 27bdc4ecc71aee97e09713a39013fef1ec7ee03b8d7da0d80b66891e946f2e6c
+- id: demo-rectangle-19-free0
+  path: free/demo-rectangle-19-free0.mcap
+  object: rectangle
+  instance: rectangle-19
+  kind: free-flight
+  split: train
+  seed: 2933560174
+  params:
+    instance_index: 19
+    instance_seed: 3998318534
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: c1191f0e89d4b7d5fdd0c77f4c53cb4eec47bb7651c7e610e9389161e5ba71e4
+- id: demo-rectangle-20-free0
+  path: free/demo-rectangle-20-free0.mcap
+  object: rectangle
+  instance: rectangle-20
+  kind: free-flight
+  split: train
+  seed: 3551087919
+  params:
+    instance_index: 20
+    instance_seed: 836807846
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: e1a03b0f84fb2634585d1954bcafec3d6f6a6f8e1a61f4a045c79909b5cc1b1f
+- id: demo-rectangle-21-free0
+  path: free/demo-rectangle-21-free0.mcap
+  object: rectangle
+  instance: rectangle-21
+  kind: free-flight
+  split: train
+  seed: 1967284971
+  params:
+    instance_index: 21
+    instance_seed: 1652650018
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: 38f0aa7269b97981c98a5a09491c75056a21ddff2fbec071980d4f4274a4b645
+- id: demo-rectangle-22-free0
+  path: free/demo-rectangle-22-free0.mcap
+  object: rectangle
+  instance: rectangle-22
+  kind: free-flight
+  split: train
+  seed: 380499107
+  params:
+    instance_index: 22
+    instance_seed: 1111791252
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: 82a682133fa2676b8dd15037d8952cdc4991feb1bdb8e1da08882c48de8a5642
+- id: demo-rectangle-23-free0
+  path: free/demo-rectangle-23-free0.mcap
+  object: rectangle
+  instance: rectangle-23
+  kind: free-flight
+  split: train
+  seed: 3194612903
+  params:
+    instance_index: 23
+    instance_seed: 3977156005
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: faf7d890b00d4834c314c2b75dda90cf84090b5ee59fe7c9306d7bbc15f22349
+- id: demo-rectangle-24-free0
+  path: free/demo-rectangle-24-free0.mcap
+  object: rectangle
+  instance: rectangle-24
+  kind: free-flight
+  split: train
+  seed: 2207553601
+  params:
+    instance_index: 24
+    instance_seed: 2915575706
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: dc42882088ae45127fa6a83e839ab83b1495295dc34fcbf3e07a072d95fb308c
+- id: demo-rectangle-25-free0
+  path: free/demo-rectangle-25-free0.mcap
+  object: rectangle
+  instance: rectangle-25
+  kind: free-flight
+  split: train
+  seed: 2469945981
+  params:
+    instance_index: 25
+    instance_seed: 3326498632
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: 9a9679c7fcb945e9b450601909209f69139336f1fb1aade2ce789f533724c4a5
+- id: demo-rectangle-26-free0
+  path: free/demo-rectangle-26-free0.mcap
+  object: rectangle
+  instance: rectangle-26
+  kind: free-flight
+  split: train
+  seed: 744727075
+  params:
+    instance_index: 26
+    instance_seed: 30083976
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: aec34cec8c5a81f2ae01e13f23e045ee50845b3e0685199edfd3ef3f7d627ceb
+- id: demo-rectangle-27-free0
+  path: free/demo-rectangle-27-free0.mcap
+  object: rectangle
+  instance: rectangle-27
+  kind: free-flight
+  split: train
+  seed: 473650140
+  params:
+    instance_index: 27
+    instance_seed: 663899376
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: b3a5be8ddcee4032de0864c91ec3e37f5d9835869b9d952f8459043351b23706
+- id: demo-rectangle-28-free0
+  path: free/demo-rectangle-28-free0.mcap
+  object: rectangle
+  instance: rectangle-28
+  kind: free-flight
+  split: train
+  seed: 1292175369
+  params:
+    instance_index: 28
+    instance_seed: 2896803068
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: 225593cc203890de4bac3a93c79ddd32398006262552b0d7581a6931b94a739e
+- id: demo-rectangle-29-free0
+  path: free/demo-rectangle-29-free0.mcap
+  object: rectangle
+  instance: rectangle-29
+  kind: free-flight
+  split: train
+  seed: 392294453
+  params:
+    instance_index: 29
+    instance_seed: 1527272399
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: 1ecd988cb93d1f9663999b62da19b065ed7e29ebff5086c807ffd04fa9b19086
+- id: demo-rectangle-30-free0
+  path: free/demo-rectangle-30-free0.mcap
+  object: rectangle
+  instance: rectangle-30
+  kind: free-flight
+  split: train
+  seed: 3708641853
+  params:
+    instance_index: 30
+    instance_seed: 3067809905
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: 399bc8fd48e5defcf39857e8587007b286412d402826b37b0685cb30c6d6342f
+- id: demo-rectangle-31-free0
+  path: free/demo-rectangle-31-free0.mcap
+  object: rectangle
+  instance: rectangle-31
+  kind: free-flight
+  split: train
+  seed: 1767584035
+  params:
+    instance_index: 31
+    instance_seed: 3779315933
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: ea521fe711e0d69ad7da16efad71a06212c25f7068f62d73448b1da8085b79a1
+- id: demo-rectangle-32-free0
+  path: free/demo-rectangle-32-free0.mcap
+  object: rectangle
+  instance: rectangle-32
+  kind: free-flight
+  split: train
+  seed: 2599271510
+  params:
+    instance_index: 32
+    instance_seed: 3109509372
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: aea34cb849ec605dc302ac0756712a03c9605abba1151e4827b67f89342b35dc
+- id: demo-rectangle-33-free0
+  path: free/demo-rectangle-33-free0.mcap
+  object: rectangle
+  instance: rectangle-33
+  kind: free-flight
+  split: train
+  seed: 3249356177
+  params:
+    instance_index: 33
+    instance_seed: 152072060
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: de4714dc96458d4326f534d971187a3f4b27991f035adbfdcf49588b067a6f35
+- id: demo-rectangle-34-free0
+  path: free/demo-rectangle-34-free0.mcap
+  object: rectangle
+  instance: rectangle-34
+  kind: free-flight
+  split: train
+  seed: 2181674541
+  params:
+    instance_index: 34
+    instance_seed: 3018677623
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: faa18613a6de8bac774ce66c8bd10761cfa6114b0257e9eaaa66805a220069ad
+- id: demo-rectangle-35-free0
+  path: free/demo-rectangle-35-free0.mcap
+  object: rectangle
+  instance: rectangle-35
+  kind: free-flight
+  split: train
+  seed: 4203647593
+  params:
+    instance_index: 35
+    instance_seed: 167849865
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: ed15a2648d5043834addc39a2c3261912a848bc6bd9f570b6dcd0f9c028335fe
+- id: demo-rectangle-36-free0
+  path: free/demo-rectangle-36-free0.mcap
+  object: rectangle
+  instance: rectangle-36
+  kind: free-flight
+  split: train
+  seed: 417001011
+  params:
+    instance_index: 36
+    instance_seed: 2225923576
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: 76d24451c2aa1b7954b295e3e4a688a38f2f2543cb6ce8268e615c49581b5f97
+- id: demo-rectangle-37-free0
+  path: free/demo-rectangle-37-free0.mcap
+  object: rectangle
+  instance: rectangle-37
+  kind: free-flight
+  split: train
+  seed: 3649102987
+  params:
+    instance_index: 37
+    instance_seed: 16338009
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: 653a5ce7817c84c902de9e7e9432e10a130f9a5f9c417c15e86e2e0b84a90a5b
+- id: demo-rectangle-38-free0
+  path: free/demo-rectangle-38-free0.mcap
+  object: rectangle
+  instance: rectangle-38
+  kind: free-flight
+  split: train
+  seed: 871335303
+  params:
+    instance_index: 38
+    instance_seed: 3394362230
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: e6395b40247b79217a80bcaa95b0632ba5832cdeda3651e2f5cfe9fe1fec8de5
+- id: demo-rectangle-39-free0
+  path: free/demo-rectangle-39-free0.mcap
+  object: rectangle
+  instance: rectangle-39
+  kind: free-flight
+  split: train
+  seed: 675048701
+  params:
+    instance_index: 39
+    instance_seed: 4139348307
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: e879fb9b6f921da025b364bb5064f0726a451700c3c9dc2077ae484290ac9ec2
+- id: demo-rectangle-40-free0
+  path: free/demo-rectangle-40-free0.mcap
+  object: rectangle
+  instance: rectangle-40
+  kind: free-flight
+  split: val
+  seed: 532923079
+  params:
+    instance_index: 40
+    instance_seed: 3922273928
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: 18ba27a8419a66cedd39447f895bd0be7138cd00a3c33feacd1489db842975f8
+- id: demo-rectangle-41-free0
+  path: free/demo-rectangle-41-free0.mcap
+  object: rectangle
+  instance: rectangle-41
+  kind: free-flight
+  split: val
+  seed: 607166514
+  params:
+    instance_index: 41
+    instance_seed: 3979796060
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: 257a4f4fe79d8c313763bcec8fdad37c45369faaebc44c45b4ce187f787b5079
+- id: demo-rectangle-42-free0
+  path: free/demo-rectangle-42-free0.mcap
+  object: rectangle
+  instance: rectangle-42
+  kind: free-flight
+  split: val
+  seed: 1463117716
+  params:
+    instance_index: 42
+    instance_seed: 3611926
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: f680e049120b0f1d19f902fb4410fbd8e93e05c64ab1dae0f8612242025ed835
+- id: demo-rectangle-43-free0
+  path: free/demo-rectangle-43-free0.mcap
+  object: rectangle
+  instance: rectangle-43
   kind: free-flight
   split: test
-  seed: 2402228366
+  seed: 730591150
   params:
-    instance_index: 8
-    instance_seed: 1513406984
+    instance_index: 43
+    instance_seed: 2849651000
     free:
-      frames: 30
+      frames: 12
       frame_period_ns: 200000000
-      hover_frames: 4
-      target_size_px: [170.0, 290.0]
-      offset_sigma_px: [120.0, 70.0]
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
       offset_max_px: [380.0, 220.0]
       drift_px: 3.0
       azimuth_jitter_rad: 0.3
@@ -2666,8 +6958,156 @@ flights:
       ambient: [0.15, 0.35]
       shadow_size_px: 1024
       multisamples: 0
-  frames: 30
-  sha256: 24211bd5d46f3a72a57c1341b9557d3a6bfc89ddbd35e1c8c740e5f3e5ad9d13
+  frames: 12
+  sha256: dd56a7188ee77a0dd698c0853c555492c43071222fa0e23b488382e9a1702118
+- id: demo-rectangle-44-free0
+  path: free/demo-rectangle-44-free0.mcap
+  object: rectangle
+  instance: rectangle-44
+  kind: free-flight
+  split: test
+  seed: 806169881
+  params:
+    instance_index: 44
+    instance_seed: 3269295806
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: 5dea3a54c2e0019aa24a2c84f08a56094982bfb9d6e079571d9b9f6ebbd3478f
+- id: demo-rectangle-45-free0
+  path: free/demo-rectangle-45-free0.mcap
+  object: rectangle
+  instance: rectangle-45
+  kind: free-flight
+  split: test
+  seed: 2048521172
+  params:
+    instance_index: 45
+    instance_seed: 2492777636
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: e274f7ec59482991af35ff71292550d172bd9b69da959b430a2eb05363a5fd39
+- id: demo-rectangle-46-free0
+  path: free/demo-rectangle-46-free0.mcap
+  object: rectangle
+  instance: rectangle-46
+  kind: free-flight
+  split: test
+  seed: 1067452534
+  params:
+    instance_index: 46
+    instance_seed: 3138490391
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: 8b2abb9e0136611d141854d740e0b2dea9b09b84a8c4aa0dc68af28dca7eed22
+- id: demo-rectangle-47-free0
+  path: free/demo-rectangle-47-free0.mcap
+  object: rectangle
+  instance: rectangle-47
+  kind: free-flight
+  split: test
+  seed: 1822567211
+  params:
+    instance_index: 47
+    instance_seed: 1902321371
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: 477980c390d1f9480c9771fb5ab56a5a024f71bd649068228fd760f18cdb61e7
 - id: demo-mug-00-free0
   path: free/demo-mug-00-free0.mcap
   object: mug
@@ -2679,11 +7119,11 @@ flights:
     instance_index: 0
     instance_seed: 1874364848
     free:
-      frames: 30
+      frames: 12
       frame_period_ns: 200000000
-      hover_frames: 4
-      target_size_px: [170.0, 290.0]
-      offset_sigma_px: [120.0, 70.0]
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
       offset_max_px: [380.0, 220.0]
       drift_px: 3.0
       azimuth_jitter_rad: 0.3
@@ -2703,45 +7143,8 @@ flights:
       ambient: [0.15, 0.35]
       shadow_size_px: 1024
       multisamples: 0
-  frames: 30
-  sha256: fc5b41bd9d7f2d8473242c09b7aca3175ca1db8cdf9ba7d1efa466a00e1cde45
-- id: demo-mug-00-free1
-  path: free/demo-mug-00-free1.mcap
-  object: mug
-  instance: mug-00
-  kind: free-flight
-  split: train
-  seed: 3609711442
-  params:
-    instance_index: 0
-    instance_seed: 1874364848
-    free:
-      frames: 30
-      frame_period_ns: 200000000
-      hover_frames: 4
-      target_size_px: [170.0, 290.0]
-      offset_sigma_px: [120.0, 70.0]
-      offset_max_px: [380.0, 220.0]
-      drift_px: 3.0
-      azimuth_jitter_rad: 0.3
-      roll_jitter_rad: 0.03
-    capture:
-      jpeg_quality: [80, 92]
-      noise_sigma: [1.0, 4.0]
-      distort: true
-      masks: false
-    scene:
-      clutter_min: 3
-      clutter_max: 8
-      clutter_radius_m: [0.26, 0.75]
-      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
-      pitch_rad: [0.5235987755982988, 0.8726646259971648]
-      light_diffuse: [0.45, 0.9]
-      ambient: [0.15, 0.35]
-      shadow_size_px: 1024
-      multisamples: 0
-  frames: 30
-  sha256: ca79a641a09307eacf0e2c9723015c2fa7e8697aa06e19cef69363498f0a591c
+  frames: 12
+  sha256: 987b198ad69191f36ff1d5242c9691b1910f155db62bf3d45adfcc28d2dd8332
 - id: demo-mug-01-free0
   path: free/demo-mug-01-free0.mcap
   object: mug
@@ -2753,11 +7156,11 @@ flights:
     instance_index: 1
     instance_seed: 2040376534
     free:
-      frames: 30
+      frames: 12
       frame_period_ns: 200000000
-      hover_frames: 4
-      target_size_px: [170.0, 290.0]
-      offset_sigma_px: [120.0, 70.0]
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
       offset_max_px: [380.0, 220.0]
       drift_px: 3.0
       azimuth_jitter_rad: 0.3
@@ -2777,45 +7180,8 @@ flights:
       ambient: [0.15, 0.35]
       shadow_size_px: 1024
       multisamples: 0
-  frames: 30
-  sha256: dd0f73909980b399f23f5e9743801bf16256626fafdcabd646892634b92700fe
-- id: demo-mug-01-free1
-  path: free/demo-mug-01-free1.mcap
-  object: mug
-  instance: mug-01
-  kind: free-flight
-  split: train
-  seed: 3021595194
-  params:
-    instance_index: 1
-    instance_seed: 2040376534
-    free:
-      frames: 30
-      frame_period_ns: 200000000
-      hover_frames: 4
-      target_size_px: [170.0, 290.0]
-      offset_sigma_px: [120.0, 70.0]
-      offset_max_px: [380.0, 220.0]
-      drift_px: 3.0
-      azimuth_jitter_rad: 0.3
-      roll_jitter_rad: 0.03
-    capture:
-      jpeg_quality: [80, 92]
-      noise_sigma: [1.0, 4.0]
-      distort: true
-      masks: false
-    scene:
-      clutter_min: 3
-      clutter_max: 8
-      clutter_radius_m: [0.26, 0.75]
-      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
-      pitch_rad: [0.5235987755982988, 0.8726646259971648]
-      light_diffuse: [0.45, 0.9]
-      ambient: [0.15, 0.35]
-      shadow_size_px: 1024
-      multisamples: 0
-  frames: 30
-  sha256: 1788a02def2e9e6183da28aedae1354f8364674e3dd75f6f0bb1d348ea66ef3e
+  frames: 12
+  sha256: 156405f5fa0cadff8ff0bf44beb1f0defe2b4d4cabe7bd79c18574b7a32a1d5d
 - id: demo-mug-02-free0
   path: free/demo-mug-02-free0.mcap
   object: mug
@@ -2827,11 +7193,11 @@ flights:
     instance_index: 2
     instance_seed: 366692492
     free:
-      frames: 30
+      frames: 12
       frame_period_ns: 200000000
-      hover_frames: 4
-      target_size_px: [170.0, 290.0]
-      offset_sigma_px: [120.0, 70.0]
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
       offset_max_px: [380.0, 220.0]
       drift_px: 3.0
       azimuth_jitter_rad: 0.3
@@ -2851,45 +7217,8 @@ flights:
       ambient: [0.15, 0.35]
       shadow_size_px: 1024
       multisamples: 0
-  frames: 30
-  sha256: 81b678ab8ec1bba405de6683a65e867170da6cb3153957e3bfef85f54ef38a00
-- id: demo-mug-02-free1
-  path: free/demo-mug-02-free1.mcap
-  object: mug
-  instance: mug-02
-  kind: free-flight
-  split: train
-  seed: 1047198340
-  params:
-    instance_index: 2
-    instance_seed: 366692492
-    free:
-      frames: 30
-      frame_period_ns: 200000000
-      hover_frames: 4
-      target_size_px: [170.0, 290.0]
-      offset_sigma_px: [120.0, 70.0]
-      offset_max_px: [380.0, 220.0]
-      drift_px: 3.0
-      azimuth_jitter_rad: 0.3
-      roll_jitter_rad: 0.03
-    capture:
-      jpeg_quality: [80, 92]
-      noise_sigma: [1.0, 4.0]
-      distort: true
-      masks: false
-    scene:
-      clutter_min: 3
-      clutter_max: 8
-      clutter_radius_m: [0.26, 0.75]
-      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
-      pitch_rad: [0.5235987755982988, 0.8726646259971648]
-      light_diffuse: [0.45, 0.9]
-      ambient: [0.15, 0.35]
-      shadow_size_px: 1024
-      multisamples: 0
-  frames: 30
-  sha256: dfb405ee6baad7ce696bb319b8331764508f3e2c2236fda309adba048a055fb5
+  frames: 12
+  sha256: de6327d40f69586f07c4a338e75100fdf8cd22918833c4d8daf3cbdbe763befb
 - id: demo-mug-03-free0
   path: free/demo-mug-03-free0.mcap
   object: mug
@@ -2901,11 +7230,11 @@ flights:
     instance_index: 3
     instance_seed: 3971982538
     free:
-      frames: 30
+      frames: 12
       frame_period_ns: 200000000
-      hover_frames: 4
-      target_size_px: [170.0, 290.0]
-      offset_sigma_px: [120.0, 70.0]
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
       offset_max_px: [380.0, 220.0]
       drift_px: 3.0
       azimuth_jitter_rad: 0.3
@@ -2925,45 +7254,8 @@ flights:
       ambient: [0.15, 0.35]
       shadow_size_px: 1024
       multisamples: 0
-  frames: 30
-  sha256: cbaa3bf123a4bc9968d4a49f971a06a120ea27bcc4f904ff29c763086266f2b2
-- id: demo-mug-03-free1
-  path: free/demo-mug-03-free1.mcap
-  object: mug
-  instance: mug-03
-  kind: free-flight
-  split: train
-  seed: 2369700915
-  params:
-    instance_index: 3
-    instance_seed: 3971982538
-    free:
-      frames: 30
-      frame_period_ns: 200000000
-      hover_frames: 4
-      target_size_px: [170.0, 290.0]
-      offset_sigma_px: [120.0, 70.0]
-      offset_max_px: [380.0, 220.0]
-      drift_px: 3.0
-      azimuth_jitter_rad: 0.3
-      roll_jitter_rad: 0.03
-    capture:
-      jpeg_quality: [80, 92]
-      noise_sigma: [1.0, 4.0]
-      distort: true
-      masks: false
-    scene:
-      clutter_min: 3
-      clutter_max: 8
-      clutter_radius_m: [0.26, 0.75]
-      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
-      pitch_rad: [0.5235987755982988, 0.8726646259971648]
-      light_diffuse: [0.45, 0.9]
-      ambient: [0.15, 0.35]
-      shadow_size_px: 1024
-      multisamples: 0
-  frames: 30
-  sha256: 141bec432483dcd2004279c7cf005b008f824c78a3119c707213a426380ff0ce
+  frames: 12
+  sha256: 8d16e1f3ac3f924eb77e5f06464575875cb4b8bc2e75fa4d446b02ece4b19c22
 - id: demo-mug-04-free0
   path: free/demo-mug-04-free0.mcap
   object: mug
@@ -2975,11 +7267,11 @@ flights:
     instance_index: 4
     instance_seed: 990236870
     free:
-      frames: 30
+      frames: 12
       frame_period_ns: 200000000
-      hover_frames: 4
-      target_size_px: [170.0, 290.0]
-      offset_sigma_px: [120.0, 70.0]
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
       offset_max_px: [380.0, 220.0]
       drift_px: 3.0
       azimuth_jitter_rad: 0.3
@@ -2999,61 +7291,24 @@ flights:
       ambient: [0.15, 0.35]
       shadow_size_px: 1024
       multisamples: 0
-  frames: 30
-  sha256: e8e0e23854da1ade8e463a817fa00db3b56708269c00533b97b317c8caa5fba5
-- id: demo-mug-04-free1
-  path: free/demo-mug-04-free1.mcap
-  object: mug
-  instance: mug-04
-  kind: free-flight
-  split: train
-  seed: 3448241340
-  params:
-    instance_index: 4
-    instance_seed: 990236870
-    free:
-      frames: 30
-      frame_period_ns: 200000000
-      hover_frames: 4
-      target_size_px: [170.0, 290.0]
-      offset_sigma_px: [120.0, 70.0]
-      offset_max_px: [380.0, 220.0]
-      drift_px: 3.0
-      azimuth_jitter_rad: 0.3
-      roll_jitter_rad: 0.03
-    capture:
-      jpeg_quality: [80, 92]
-      noise_sigma: [1.0, 4.0]
-      distort: true
-      masks: false
-    scene:
-      clutter_min: 3
-      clutter_max: 8
-      clutter_radius_m: [0.26, 0.75]
-      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
-      pitch_rad: [0.5235987755982988, 0.8726646259971648]
-      light_diffuse: [0.45, 0.9]
-      ambient: [0.15, 0.35]
-      shadow_size_px: 1024
-      multisamples: 0
-  frames: 30
-  sha256: 8afc40931e59451d2927b0bead581a17303f5f96e2ef2c940d70ff07ee0f0c5e
+  frames: 12
+  sha256: c2eec2b951cfe0837720e1ce788ac0fe2764406a6c427075dadf6aa00210ab37
 - id: demo-mug-05-free0
   path: free/demo-mug-05-free0.mcap
   object: mug
   instance: mug-05
   kind: free-flight
-  split: val
+  split: train
   seed: 1377073089
   params:
     instance_index: 5
     instance_seed: 1462329772
     free:
-      frames: 30
+      frames: 12
       frame_period_ns: 200000000
-      hover_frames: 4
-      target_size_px: [170.0, 290.0]
-      offset_sigma_px: [120.0, 70.0]
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
       offset_max_px: [380.0, 220.0]
       drift_px: 3.0
       azimuth_jitter_rad: 0.3
@@ -3073,61 +7328,24 @@ flights:
       ambient: [0.15, 0.35]
       shadow_size_px: 1024
       multisamples: 0
-  frames: 30
-  sha256: 367875c5b42eacf0c413caadc6d57a12bd65d2da78cf844bcf432b3e2c8203a7
-- id: demo-mug-05-free1
-  path: free/demo-mug-05-free1.mcap
-  object: mug
-  instance: mug-05
-  kind: free-flight
-  split: val
-  seed: 1028699043
-  params:
-    instance_index: 5
-    instance_seed: 1462329772
-    free:
-      frames: 30
-      frame_period_ns: 200000000
-      hover_frames: 4
-      target_size_px: [170.0, 290.0]
-      offset_sigma_px: [120.0, 70.0]
-      offset_max_px: [380.0, 220.0]
-      drift_px: 3.0
-      azimuth_jitter_rad: 0.3
-      roll_jitter_rad: 0.03
-    capture:
-      jpeg_quality: [80, 92]
-      noise_sigma: [1.0, 4.0]
-      distort: true
-      masks: false
-    scene:
-      clutter_min: 3
-      clutter_max: 8
-      clutter_radius_m: [0.26, 0.75]
-      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
-      pitch_rad: [0.5235987755982988, 0.8726646259971648]
-      light_diffuse: [0.45, 0.9]
-      ambient: [0.15, 0.35]
-      shadow_size_px: 1024
-      multisamples: 0
-  frames: 30
-  sha256: 4e6c6295dd6bc4bb688a55c1225e4069a05fa7c09f5ebc714affa52bc33486b1
+  frames: 12
+  sha256: c142a19c2f2643d339f2b70ec9800a404291ccad1d72d664a03ab7f6279e1d5e
 - id: demo-mug-06-free0
   path: free/demo-mug-06-free0.mcap
   object: mug
   instance: mug-06
   kind: free-flight
-  split: test
+  split: train
   seed: 4104377161
   params:
     instance_index: 6
     instance_seed: 1183529152
     free:
-      frames: 30
+      frames: 12
       frame_period_ns: 200000000
-      hover_frames: 4
-      target_size_px: [170.0, 290.0]
-      offset_sigma_px: [120.0, 70.0]
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
       offset_max_px: [380.0, 220.0]
       drift_px: 3.0
       azimuth_jitter_rad: 0.3
@@ -3147,61 +7365,24 @@ flights:
       ambient: [0.15, 0.35]
       shadow_size_px: 1024
       multisamples: 0
-  frames: 30
-  sha256: 2226920aecb2fd6e6434a0adec3a7fda107e5987e9373bbc3c48f244ed55fc7d
-- id: demo-mug-06-free1
-  path: free/demo-mug-06-free1.mcap
-  object: mug
-  instance: mug-06
-  kind: free-flight
-  split: test
-  seed: 1934067027
-  params:
-    instance_index: 6
-    instance_seed: 1183529152
-    free:
-      frames: 30
-      frame_period_ns: 200000000
-      hover_frames: 4
-      target_size_px: [170.0, 290.0]
-      offset_sigma_px: [120.0, 70.0]
-      offset_max_px: [380.0, 220.0]
-      drift_px: 3.0
-      azimuth_jitter_rad: 0.3
-      roll_jitter_rad: 0.03
-    capture:
-      jpeg_quality: [80, 92]
-      noise_sigma: [1.0, 4.0]
-      distort: true
-      masks: false
-    scene:
-      clutter_min: 3
-      clutter_max: 8
-      clutter_radius_m: [0.26, 0.75]
-      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
-      pitch_rad: [0.5235987755982988, 0.8726646259971648]
-      light_diffuse: [0.45, 0.9]
-      ambient: [0.15, 0.35]
-      shadow_size_px: 1024
-      multisamples: 0
-  frames: 30
-  sha256: eebd75b53fdd62030e96145e0addbc22aa254f04d283e2615c0a19db081d3cd6
+  frames: 12
+  sha256: 4c31e58b67da37ead3c74373c14ceffd1d672c9354cf0595cf87e37241112cf7
 - id: demo-mug-07-free0
   path: free/demo-mug-07-free0.mcap
   object: mug
   instance: mug-07
   kind: free-flight
-  split: test
+  split: train
   seed: 1828337231
   params:
     instance_index: 7
     instance_seed: 3025282531
     free:
-      frames: 30
+      frames: 12
       frame_period_ns: 200000000
-      hover_frames: 4
-      target_size_px: [170.0, 290.0]
-      offset_sigma_px: [120.0, 70.0]
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
       offset_max_px: [380.0, 220.0]
       drift_px: 3.0
       azimuth_jitter_rad: 0.3
@@ -3221,61 +7402,24 @@ flights:
       ambient: [0.15, 0.35]
       shadow_size_px: 1024
       multisamples: 0
-  frames: 30
-  sha256: a4798e4115935be91287fd45ab3788a844114e4b4ef3e4dbc384c311c1019590
-- id: demo-mug-07-free1
-  path: free/demo-mug-07-free1.mcap
-  object: mug
-  instance: mug-07
-  kind: free-flight
-  split: test
-  seed: 3933396193
-  params:
-    instance_index: 7
-    instance_seed: 3025282531
-    free:
-      frames: 30
-      frame_period_ns: 200000000
-      hover_frames: 4
-      target_size_px: [170.0, 290.0]
-      offset_sigma_px: [120.0, 70.0]
-      offset_max_px: [380.0, 220.0]
-      drift_px: 3.0
-      azimuth_jitter_rad: 0.3
-      roll_jitter_rad: 0.03
-    capture:
-      jpeg_quality: [80, 92]
-      noise_sigma: [1.0, 4.0]
-      distort: true
-      masks: false
-    scene:
-      clutter_min: 3
-      clutter_max: 8
-      clutter_radius_m: [0.26, 0.75]
-      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
-      pitch_rad: [0.5235987755982988, 0.8726646259971648]
-      light_diffuse: [0.45, 0.9]
-      ambient: [0.15, 0.35]
-      shadow_size_px: 1024
-      multisamples: 0
-  frames: 30
-  sha256: 5f6934116a17a186782702eaa273e6494e3604d72598202bfbd9faa67862d931
+  frames: 12
+  sha256: f5d315d86a3f8ee4d8870ae4402ab0836e8b8b46f4f3041806198112bfbc7886
 - id: demo-mug-08-free0
   path: free/demo-mug-08-free0.mcap
   object: mug
   instance: mug-08
   kind: free-flight
-  split: test
+  split: train
   seed: 1242284661
   params:
     instance_index: 8
     instance_seed: 2780732122
     free:
-      frames: 30
+      frames: 12
       frame_period_ns: 200000000
-      hover_frames: 4
-      target_size_px: [170.0, 290.0]
-      offset_sigma_px: [120.0, 70.0]
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
       offset_max_px: [380.0, 220.0]
       drift_px: 3.0
       azimuth_jitter_rad: 0.3
@@ -3295,24 +7439,1282 @@ flights:
       ambient: [0.15, 0.35]
       shadow_size_px: 1024
       multisamples: 0
-  frames: 30
-  sha256: 50d8323723781d6da9ee37d9c75502b9f844f8a70ad17eed0b51cc1be7045893
-- id: demo-mug-08-free1
-  path: free/demo-mug-08-free1.mcap
+  frames: 12
+  sha256: a771b2dcd5733276abb4e37b7546f7d37876f1e342af5e1bd8b697dd397bde95
+- id: demo-mug-09-free0
+  path: free/demo-mug-09-free0.mcap
   object: mug
-  instance: mug-08
+  instance: mug-09
+  kind: free-flight
+  split: train
+  seed: 1263726152
+  params:
+    instance_index: 9
+    instance_seed: 4009347464
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: af4ca0e9bc7b46e58fdaa238df8ecf9db631e3437055f2674c362ea32cb1d180
+- id: demo-mug-10-free0
+  path: free/demo-mug-10-free0.mcap
+  object: mug
+  instance: mug-10
+  kind: free-flight
+  split: train
+  seed: 3664884179
+  params:
+    instance_index: 10
+    instance_seed: 257272862
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: d9b880fe647c3677dd9c734cf24f3952dd912cc2ac7987b41ff35dab90fb61a1
+- id: demo-mug-11-free0
+  path: free/demo-mug-11-free0.mcap
+  object: mug
+  instance: mug-11
+  kind: free-flight
+  split: train
+  seed: 3518065935
+  params:
+    instance_index: 11
+    instance_seed: 3451736609
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: 44a2ad1f575bd95b52914caa6a98229f09ee8b2e8504ba8c909b9c750c74ff7a
+- id: demo-mug-12-free0
+  path: free/demo-mug-12-free0.mcap
+  object: mug
+  instance: mug-12
+  kind: free-flight
+  split: train
+  seed: 3146741334
+  params:
+    instance_index: 12
+    instance_seed: 805456399
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: 72f748a4940a86ae3eb04c181224f280655bc450badb71bb59bfe170fed8a773
+- id: demo-mug-13-free0
+  path: free/demo-mug-13-free0.mcap
+  object: mug
+  instance: mug-13
+  kind: free-flight
+  split: train
+  seed: 3743510777
+  params:
+    instance_index: 13
+    instance_seed: 7084590
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: 7240d3da4e2ed880e48d6ddba641eaf66492436c74e180a0da690a984c45874c
+- id: demo-mug-14-free0
+  path: free/demo-mug-14-free0.mcap
+  object: mug
+  instance: mug-14
+  kind: free-flight
+  split: train
+  seed: 1006678642
+  params:
+    instance_index: 14
+    instance_seed: 2541369640
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: 485d7566528cc516732686289c2f4f61c5752dcb104faf03eb980a247801d9b6
+- id: demo-mug-15-free0
+  path: free/demo-mug-15-free0.mcap
+  object: mug
+  instance: mug-15
+  kind: free-flight
+  split: train
+  seed: 3679190427
+  params:
+    instance_index: 15
+    instance_seed: 2802911343
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: 518a6eb81b6df49319cd442d0a28a0bdaeb0386a0183d60fa9c25832025f7765
+- id: demo-mug-16-free0
+  path: free/demo-mug-16-free0.mcap
+  object: mug
+  instance: mug-16
+  kind: free-flight
+  split: train
+  seed: 1771421604
+  params:
+    instance_index: 16
+    instance_seed: 32690671
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: 9127e1fd24ea4a04e445c337863fa360d2258124c15b8b463ebc4ce28279fe6e
+- id: demo-mug-17-free0
+  path: free/demo-mug-17-free0.mcap
+  object: mug
+  instance: mug-17
+  kind: free-flight
+  split: train
+  seed: 383336799
+  params:
+    instance_index: 17
+    instance_seed: 2748174309
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: b424e01ed8eb5473b9e8872f3839f0fd94b9766cf75a3f062bc430918f86a7c6
+- id: demo-mug-18-free0
+  path: free/demo-mug-18-free0.mcap
+  object: mug
+  instance: mug-18
+  kind: free-flight
+  split: train
+  seed: 1278688181
+  params:
+    instance_index: 18
+    instance_seed: 535906497
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: 2afef60b8395a22d8cfd6d7e29b8cb82b92f62d32ccab6ebdda4bff44500367d
+- id: demo-mug-19-free0
+  path: free/demo-mug-19-free0.mcap
+  object: mug
+  instance: mug-19
+  kind: free-flight
+  split: train
+  seed: 2752077557
+  params:
+    instance_index: 19
+    instance_seed: 966908759
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: da0c9a518dfef07eff06d908d08eadd31d33543ece184a80742d4f64e91e2891
+- id: demo-mug-20-free0
+  path: free/demo-mug-20-free0.mcap
+  object: mug
+  instance: mug-20
+  kind: free-flight
+  split: train
+  seed: 3893285935
+  params:
+    instance_index: 20
+    instance_seed: 3092640225
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: 4580d59f529353c3f235797db5a84da82a610f7b9d283a6965b43fddae4dcc32
+- id: demo-mug-21-free0
+  path: free/demo-mug-21-free0.mcap
+  object: mug
+  instance: mug-21
+  kind: free-flight
+  split: train
+  seed: 2695534139
+  params:
+    instance_index: 21
+    instance_seed: 2293405397
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: 375a8504518309c410342ad2eda6aa33bd54a7815043226b85567822284b20c9
+- id: demo-mug-22-free0
+  path: free/demo-mug-22-free0.mcap
+  object: mug
+  instance: mug-22
+  kind: free-flight
+  split: train
+  seed: 2931041756
+  params:
+    instance_index: 22
+    instance_seed: 343847258
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: 6e41c26739bfdfb1e12aec6bf4e48605c27c9b9b2dc9f2a58657ffb25095620b
+- id: demo-mug-23-free0
+  path: free/demo-mug-23-free0.mcap
+  object: mug
+  instance: mug-23
+  kind: free-flight
+  split: train
+  seed: 3933856637
+  params:
+    instance_index: 23
+    instance_seed: 3738368953
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: afa46b5dc3034dd9efb3357b105fdbf79106d3c1da87c8a803b4380d32b7483f
+- id: demo-mug-24-free0
+  path: free/demo-mug-24-free0.mcap
+  object: mug
+  instance: mug-24
+  kind: free-flight
+  split: train
+  seed: 274176653
+  params:
+    instance_index: 24
+    instance_seed: 225949632
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: 86d71b22b34f81f37b7c5836ffbf3b31bd3a66efc84eec2514763d77375bc1fc
+- id: demo-mug-25-free0
+  path: free/demo-mug-25-free0.mcap
+  object: mug
+  instance: mug-25
+  kind: free-flight
+  split: train
+  seed: 4178362169
+  params:
+    instance_index: 25
+    instance_seed: 964874940
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: e698afac960aca6d6c5c4c6163586d4ca6e25cdc91eb17c85137924b5c5fc17f
+- id: demo-mug-26-free0
+  path: free/demo-mug-26-free0.mcap
+  object: mug
+  instance: mug-26
+  kind: free-flight
+  split: train
+  seed: 1033316705
+  params:
+    instance_index: 26
+    instance_seed: 3071329476
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: ed0e19d78c7d90cd65b5755dbdacc4691d03d60c51c75af18bc34b9c365d0b1d
+- id: demo-mug-27-free0
+  path: free/demo-mug-27-free0.mcap
+  object: mug
+  instance: mug-27
+  kind: free-flight
+  split: train
+  seed: 2015800170
+  params:
+    instance_index: 27
+    instance_seed: 4142385972
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: 0446efe26055de29513707e3273325d4afd17f26950cb8ff8d2d75d337c2e813
+- id: demo-mug-28-free0
+  path: free/demo-mug-28-free0.mcap
+  object: mug
+  instance: mug-28
+  kind: free-flight
+  split: train
+  seed: 3699042820
+  params:
+    instance_index: 28
+    instance_seed: 4190252131
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: 8b638bedbbd54e9be5a059a3f9aca7dd793060407dbf9dfcf63200386cc72a93
+- id: demo-mug-29-free0
+  path: free/demo-mug-29-free0.mcap
+  object: mug
+  instance: mug-29
+  kind: free-flight
+  split: train
+  seed: 609934045
+  params:
+    instance_index: 29
+    instance_seed: 3742412642
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: 1e9d02981e1f5990b08afbbc5ce26572ab1c9764c556ce94484445c346eaafda
+- id: demo-mug-30-free0
+  path: free/demo-mug-30-free0.mcap
+  object: mug
+  instance: mug-30
+  kind: free-flight
+  split: train
+  seed: 824527921
+  params:
+    instance_index: 30
+    instance_seed: 2091018010
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: 2b8658349fa9e8daa665200894fbb5112dbfaf4577c1bb772521ed4e0172e902
+- id: demo-mug-31-free0
+  path: free/demo-mug-31-free0.mcap
+  object: mug
+  instance: mug-31
+  kind: free-flight
+  split: train
+  seed: 3939311608
+  params:
+    instance_index: 31
+    instance_seed: 50226967
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: 57abc9221832bdb1310ba4ddf711105d8ed4e5b3eb1fcdaba897a10248e753e6
+- id: demo-mug-32-free0
+  path: free/demo-mug-32-free0.mcap
+  object: mug
+  instance: mug-32
+  kind: free-flight
+  split: train
+  seed: 1302258407
+  params:
+    instance_index: 32
+    instance_seed: 1977066673
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: b6d520cc23eb258f6c17865fd28f406ac43e5ab27705f19bb26c75339a5ca774
+- id: demo-mug-33-free0
+  path: free/demo-mug-33-free0.mcap
+  object: mug
+  instance: mug-33
+  kind: free-flight
+  split: train
+  seed: 1452617026
+  params:
+    instance_index: 33
+    instance_seed: 1148703375
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: decc4f689e0a2712d92b0c1a29a0da806e1d53ae1b4650b9e9adb3ac5be84279
+- id: demo-mug-34-free0
+  path: free/demo-mug-34-free0.mcap
+  object: mug
+  instance: mug-34
+  kind: free-flight
+  split: train
+  seed: 3829410591
+  params:
+    instance_index: 34
+    instance_seed: 1178271492
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: f0b73c9a4a538e140c31ada0467fea5695c2943ab4639305f0a7e0beb62e3ca8
+- id: demo-mug-35-free0
+  path: free/demo-mug-35-free0.mcap
+  object: mug
+  instance: mug-35
+  kind: free-flight
+  split: train
+  seed: 1841134225
+  params:
+    instance_index: 35
+    instance_seed: 401157331
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: 480bcd1df114d301eded9aea6b2679d6b3c00b51f521a79726f85a558d52348e
+- id: demo-mug-36-free0
+  path: free/demo-mug-36-free0.mcap
+  object: mug
+  instance: mug-36
+  kind: free-flight
+  split: train
+  seed: 941265586
+  params:
+    instance_index: 36
+    instance_seed: 875827342
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: 4b87fc4f03517de5f19e80f76a35f8db347a19bc7be3b3fac0c0f9256a4c8eb2
+- id: demo-mug-37-free0
+  path: free/demo-mug-37-free0.mcap
+  object: mug
+  instance: mug-37
+  kind: free-flight
+  split: train
+  seed: 543440625
+  params:
+    instance_index: 37
+    instance_seed: 906868736
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: af28620087521e22eb9a9010f95e88179d09a760662737ce86adea787c0d04cd
+- id: demo-mug-38-free0
+  path: free/demo-mug-38-free0.mcap
+  object: mug
+  instance: mug-38
+  kind: free-flight
+  split: train
+  seed: 3337784951
+  params:
+    instance_index: 38
+    instance_seed: 2353561725
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: 234ed07c58cbd01edd360be04257f356bc20521c1603fef36fe1ef9377cb47cd
+- id: demo-mug-39-free0
+  path: free/demo-mug-39-free0.mcap
+  object: mug
+  instance: mug-39
+  kind: free-flight
+  split: train
+  seed: 2549311973
+  params:
+    instance_index: 39
+    instance_seed: 3044167621
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: 987102212fc53dbdccbfd3192f6a27ea8d09a36c7c88f0302d334ec682fcde1b
+- id: demo-mug-40-free0
+  path: free/demo-mug-40-free0.mcap
+  object: mug
+  instance: mug-40
+  kind: free-flight
+  split: val
+  seed: 916925295
+  params:
+    instance_index: 40
+    instance_seed: 3940032920
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: e084e0da9cfd6fbd598774c8682eb7ad5b1dda351f633a74db70fd9a73a28b9e
+- id: demo-mug-41-free0
+  path: free/demo-mug-41-free0.mcap
+  object: mug
+  instance: mug-41
+  kind: free-flight
+  split: val
+  seed: 807851324
+  params:
+    instance_index: 41
+    instance_seed: 1436485601
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: 14fd9b0321d95d8e619333394c18a04eedd15fff34ad5952afca83a4043d68c0
+- id: demo-mug-42-free0
+  path: free/demo-mug-42-free0.mcap
+  object: mug
+  instance: mug-42
+  kind: free-flight
+  split: val
+  seed: 4180314621
+  params:
+    instance_index: 42
+    instance_seed: 2937513412
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: f9f0fcd54b1158566cc9990b856c69d8045b4469fa3d6217599679a2707a8212
+- id: demo-mug-43-free0
+  path: free/demo-mug-43-free0.mcap
+  object: mug
+  instance: mug-43
   kind: free-flight
   split: test
-  seed: 3180990927
+  seed: 128775852
   params:
-    instance_index: 8
-    instance_seed: 2780732122
+    instance_index: 43
+    instance_seed: 3257842521
     free:
-      frames: 30
+      frames: 12
       frame_period_ns: 200000000
-      hover_frames: 4
-      target_size_px: [170.0, 290.0]
-      offset_sigma_px: [120.0, 70.0]
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
       offset_max_px: [380.0, 220.0]
       drift_px: 3.0
       azimuth_jitter_rad: 0.3
@@ -3332,451 +8734,33 @@ flights:
       ambient: [0.15, 0.35]
       shadow_size_px: 1024
       multisamples: 0
-  frames: 30
-  sha256: ada73af8e040352801b0452aefd0ced7fc345c3f02b684f38ca3c28f89f58201
-- id: demo-pen-06-grid0
-  path: grid/demo-pen-06-grid0.mcap
-  object: pen
-  instance: pen-06
-  kind: grid-scan
-  split: test
-  seed: 116612262
-  params:
-    instance_index: 6
-    instance_seed: 3226724236
-    grid:
-      step_px: 10.0
-      step_multiple: 4
-      extent_px: [440.0, 260.0]
-      target_size_px: 230.0
-      frames_per_cell: 1
-      jitter_px: 1.5
-      cell_period_ns: 100000000
-    capture:
-      jpeg_quality: [80, 92]
-      noise_sigma: [1.0, 4.0]
-      distort: true
-      masks: true
-    scene:
-      clutter_min: 3
-      clutter_max: 8
-      clutter_radius_m: [0.26, 0.75]
-      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
-      pitch_rad: [0.5235987755982988, 0.8726646259971648]
-      light_diffuse: [0.45, 0.9]
-      ambient: [0.15, 0.35]
-      shadow_size_px: 1024
-      multisamples: 0
-  frames: 299
-  sha256: c285167f89ad9bfae1eb1cfc09a7ac7c57d16fc4e9b95d816ad0c28feb7f0368
-- id: demo-pen-07-grid0
-  path: grid/demo-pen-07-grid0.mcap
-  object: pen
-  instance: pen-07
-  kind: grid-scan
-  split: test
-  seed: 3434014874
-  params:
-    instance_index: 7
-    instance_seed: 3185474749
-    grid:
-      step_px: 10.0
-      step_multiple: 4
-      extent_px: [440.0, 260.0]
-      target_size_px: 230.0
-      frames_per_cell: 1
-      jitter_px: 1.5
-      cell_period_ns: 100000000
-    capture:
-      jpeg_quality: [80, 92]
-      noise_sigma: [1.0, 4.0]
-      distort: true
-      masks: true
-    scene:
-      clutter_min: 3
-      clutter_max: 8
-      clutter_radius_m: [0.26, 0.75]
-      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
-      pitch_rad: [0.5235987755982988, 0.8726646259971648]
-      light_diffuse: [0.45, 0.9]
-      ambient: [0.15, 0.35]
-      shadow_size_px: 1024
-      multisamples: 0
-  frames: 299
-  sha256: 8a77c0382d667916810bdb9978bcae91eee563acf63e1b879cc4384e7f33648d
-- id: demo-pen-08-grid0
-  path: grid/demo-pen-08-grid0.mcap
-  object: pen
-  instance: pen-08
-  kind: grid-scan
-  split: test
-  seed: 4194601829
-  params:
-    instance_index: 8
-    instance_seed: 2012181747
-    grid:
-      step_px: 10.0
-      step_multiple: 4
-      extent_px: [440.0, 260.0]
-      target_size_px: 230.0
-      frames_per_cell: 1
-      jitter_px: 1.5
-      cell_period_ns: 100000000
-    capture:
-      jpeg_quality: [80, 92]
-      noise_sigma: [1.0, 4.0]
-      distort: true
-      masks: true
-    scene:
-      clutter_min: 3
-      clutter_max: 8
-      clutter_radius_m: [0.26, 0.75]
-      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
-      pitch_rad: [0.5235987755982988, 0.8726646259971648]
-      light_diffuse: [0.45, 0.9]
-      ambient: [0.15, 0.35]
-      shadow_size_px: 1024
-      multisamples: 0
-  frames: 299
-  sha256: 535fed0c99082de34b6803992ceaac10d2001b141186b668859edc746c05b02a
-- id: demo-box-06-grid0
-  path: grid/demo-box-06-grid0.mcap
-  object: box
-  instance: box-06
-  kind: grid-scan
-  split: test
-  seed: 1557856660
-  params:
-    instance_index: 6
-    instance_seed: 2628780106
-    grid:
-      step_px: 10.0
-      step_multiple: 4
-      extent_px: [440.0, 260.0]
-      target_size_px: 230.0
-      frames_per_cell: 1
-      jitter_px: 1.5
-      cell_period_ns: 100000000
-    capture:
-      jpeg_quality: [80, 92]
-      noise_sigma: [1.0, 4.0]
-      distort: true
-      masks: true
-    scene:
-      clutter_min: 3
-      clutter_max: 8
-      clutter_radius_m: [0.26, 0.75]
-      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
-      pitch_rad: [0.5235987755982988, 0.8726646259971648]
-      light_diffuse: [0.45, 0.9]
-      ambient: [0.15, 0.35]
-      shadow_size_px: 1024
-      multisamples: 0
-  frames: 299
-  sha256: bd8c6718da5c19a11138a3b20c525258feea1c9d26f1e7c3bab815a8065ab697
-- id: demo-box-07-grid0
-  path: grid/demo-box-07-grid0.mcap
-  object: box
-  instance: box-07
-  kind: grid-scan
-  split: test
-  seed: 4114989869
-  params:
-    instance_index: 7
-    instance_seed: 253989330
-    grid:
-      step_px: 10.0
-      step_multiple: 4
-      extent_px: [440.0, 260.0]
-      target_size_px: 230.0
-      frames_per_cell: 1
-      jitter_px: 1.5
-      cell_period_ns: 100000000
-    capture:
-      jpeg_quality: [80, 92]
-      noise_sigma: [1.0, 4.0]
-      distort: true
-      masks: true
-    scene:
-      clutter_min: 3
-      clutter_max: 8
-      clutter_radius_m: [0.26, 0.75]
-      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
-      pitch_rad: [0.5235987755982988, 0.8726646259971648]
-      light_diffuse: [0.45, 0.9]
-      ambient: [0.15, 0.35]
-      shadow_size_px: 1024
-      multisamples: 0
-  frames: 299
-  sha256: 176d36b1139c95cae3fcec6e13faceea169519b24b36b4d19d93ed5f0a503c3a
-- id: demo-box-08-grid0
-  path: grid/demo-box-08-grid0.mcap
-  object: box
-  instance: box-08
-  kind: grid-scan
-  split: test
-  seed: 96414450
-  params:
-    instance_index: 8
-    instance_seed: 1236819798
-    grid:
-      step_px: 10.0
-      step_multiple: 4
-      extent_px: [440.0, 260.0]
-      target_size_px: 230.0
-      frames_per_cell: 1
-      jitter_px: 1.5
-      cell_period_ns: 100000000
-    capture:
-      jpeg_quality: [80, 92]
-      noise_sigma: [1.0, 4.0]
-      distort: true
-      masks: true
-    scene:
-      clutter_min: 3
-      clutter_max: 8
-      clutter_radius_m: [0.26, 0.75]
-      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
-      pitch_rad: [0.5235987755982988, 0.8726646259971648]
-      light_diffuse: [0.45, 0.9]
-      ambient: [0.15, 0.35]
-      shadow_size_px: 1024
-      multisamples: 0
-  frames: 299
-  sha256: ed59af4a161ea5584dedfaed880989062bbee6c7d585525d090b7e829f45e6f6
-- id: demo-circle-06-grid0
-  path: grid/demo-circle-06-grid0.mcap
-  object: circle
-  instance: circle-06
-  kind: grid-scan
-  split: test
-  seed: 1867962111
-  params:
-    instance_index: 6
-    instance_seed: 3276648838
-    grid:
-      step_px: 10.0
-      step_multiple: 4
-      extent_px: [440.0, 260.0]
-      target_size_px: 230.0
-      frames_per_cell: 1
-      jitter_px: 1.5
-      cell_period_ns: 100000000
-    capture:
-      jpeg_quality: [80, 92]
-      noise_sigma: [1.0, 4.0]
-      distort: true
-      masks: true
-    scene:
-      clutter_min: 3
-      clutter_max: 8
-      clutter_radius_m: [0.26, 0.75]
-      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
-      pitch_rad: [0.5235987755982988, 0.8726646259971648]
-      light_diffuse: [0.45, 0.9]
-      ambient: [0.15, 0.35]
-      shadow_size_px: 1024
-      multisamples: 0
-  frames: 299
-  sha256: ac5487e0be6a033ad3b0ef0a16fee82ed6ce67c9caf26239e29ee758266d8ba7
-- id: demo-circle-07-grid0
-  path: grid/demo-circle-07-grid0.mcap
-  object: circle
-  instance: circle-07
-  kind: grid-scan
-  split: test
-  seed: 3281640767
-  params:
-    instance_index: 7
-    instance_seed: 184805226
-    grid:
-      step_px: 10.0
-      step_multiple: 4
-      extent_px: [440.0, 260.0]
-      target_size_px: 230.0
-      frames_per_cell: 1
-      jitter_px: 1.5
-      cell_period_ns: 100000000
-    capture:
-      jpeg_quality: [80, 92]
-      noise_sigma: [1.0, 4.0]
-      distort: true
-      masks: true
-    scene:
-      clutter_min: 3
-      clutter_max: 8
-      clutter_radius_m: [0.26, 0.75]
-      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
-      pitch_rad: [0.5235987755982988, 0.8726646259971648]
-      light_diffuse: [0.45, 0.9]
-      ambient: [0.15, 0.35]
-      shadow_size_px: 1024
-      multisamples: 0
-  frames: 299
-  sha256: 4b6cd09775edc9ba963936d87a28e3a0575e22dff33a6f4ab59c9234de7e61f0
-- id: demo-circle-08-grid0
-  path: grid/demo-circle-08-grid0.mcap
-  object: circle
-  instance: circle-08
-  kind: grid-scan
-  split: test
-  seed: 719001358
-  params:
-    instance_index: 8
-    instance_seed: 2022842883
-    grid:
-      step_px: 10.0
-      step_multiple: 4
-      extent_px: [440.0, 260.0]
-      target_size_px: 230.0
-      frames_per_cell: 1
-      jitter_px: 1.5
-      cell_period_ns: 100000000
-    capture:
-      jpeg_quality: [80, 92]
-      noise_sigma: [1.0, 4.0]
-      distort: true
-      masks: true
-    scene:
-      clutter_min: 3
-      clutter_max: 8
-      clutter_radius_m: [0.26, 0.75]
-      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
-      pitch_rad: [0.5235987755982988, 0.8726646259971648]
-      light_diffuse: [0.45, 0.9]
-      ambient: [0.15, 0.35]
-      shadow_size_px: 1024
-      multisamples: 0
-  frames: 299
-  sha256: 9a39a11a109d571669c4006c22d8786c1017c0c8f964f7e3a75a0e868843eaa1
-- id: demo-rectangle-06-grid0
-  path: grid/demo-rectangle-06-grid0.mcap
-  object: rectangle
-  instance: rectangle-06
-  kind: grid-scan
-  split: test
-  seed: 1851933974
-  params:
-    instance_index: 6
-    instance_seed: 1912161888
-    grid:
-      step_px: 10.0
-      step_multiple: 4
-      extent_px: [440.0, 260.0]
-      target_size_px: 230.0
-      frames_per_cell: 1
-      jitter_px: 1.5
-      cell_period_ns: 100000000
-    capture:
-      jpeg_quality: [80, 92]
-      noise_sigma: [1.0, 4.0]
-      distort: true
-      masks: true
-    scene:
-      clutter_min: 3
-      clutter_max: 8
-      clutter_radius_m: [0.26, 0.75]
-      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
-      pitch_rad: [0.5235987755982988, 0.8726646259971648]
-      light_diffuse: [0.45, 0.9]
-      ambient: [0.15, 0.35]
-      shadow_size_px: 1024
-      multisamples: 0
-  frames: 299
-  sha256: 729e300f037b60b2632af760b5baf2a4ad28669a26ca11cbeba98d139394e29e
-- id: demo-rectangle-07-grid0
-  path: grid/demo-rectangle-07-grid0.mcap
-  object: rectangle
-  instance: rectangle-07
-  kind: grid-scan
-  split: test
-  seed: 3238312706
-  params:
-    instance_index: 7
-    instance_seed: 2829527381
-    grid:
-      step_px: 10.0
-      step_multiple: 4
-      extent_px: [440.0, 260.0]
-      target_size_px: 230.0
-      frames_per_cell: 1
-      jitter_px: 1.5
-      cell_period_ns: 100000000
-    capture:
-      jpeg_quality: [80, 92]
-      noise_sigma: [1.0, 4.0]
-      distort: true
-      masks: true
-    scene:
-      clutter_min: 3
-      clutter_max: 8
-      clutter_radius_m: [0.26, 0.75]
-      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
-      pitch_rad: [0.5235987755982988, 0.8726646259971648]
-      light_diffuse: [0.45, 0.9]
-      ambient: [0.15, 0.35]
-      shadow_size_px: 1024
-      multisamples: 0
-  frames: 299
-  sha256: 4c050a334c3c2cde1f9a37788147d9520f62f0484031bf53cd28632ad072f76e
-- id: demo-rectangle-08-grid0
-  path: grid/demo-rectangle-08-grid0.mcap
-  object: rectangle
-  instance: rectangle-08
-  kind: grid-scan
-  split: test
-  seed: 2097775541
-  params:
-    instance_index: 8
-    instance_seed: 1513406984
-    grid:
-      step_px: 10.0
-      step_multiple: 4
-      extent_px: [440.0, 260.0]
-      target_size_px: 230.0
-      frames_per_cell: 1
-      jitter_px: 1.5
-      cell_period_ns: 100000000
-    capture:
-      jpeg_quality: [80, 92]
-      noise_sigma: [1.0, 4.0]
-      distort: true
-      masks: true
-    scene:
-      clutter_min: 3
-      clutter_max: 8
-      clutter_radius_m: [0.26, 0.75]
-      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
-      pitch_rad: [0.5235987755982988, 0.8726646259971648]
-      light_diffuse: [0.45, 0.9]
-      ambient: [0.15, 0.35]
-      shadow_size_px: 1024
-      multisamples: 0
-  frames: 299
-  sha256: b4871676c41b8bfae29dd72fb3c92cdc3de7614dd7dfd56666cb2ef6be0bccfd
-- id: demo-mug-06-grid0
-  path: grid/demo-mug-06-grid0.mcap
+  frames: 12
+  sha256: 59cee230860f286501282877d448e8f1e68f97d6dd38ad791d67e1aa2d0b6ddf
+- id: demo-mug-44-free0
+  path: free/demo-mug-44-free0.mcap
   object: mug
-  instance: mug-06
-  kind: grid-scan
+  instance: mug-44
+  kind: free-flight
   split: test
-  seed: 1772097161
+  seed: 3006317223
   params:
-    instance_index: 6
-    instance_seed: 1183529152
-    grid:
-      step_px: 10.0
-      step_multiple: 4
-      extent_px: [440.0, 260.0]
-      target_size_px: 230.0
-      frames_per_cell: 1
-      jitter_px: 1.5
-      cell_period_ns: 100000000
+    instance_index: 44
+    instance_seed: 2906431790
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
     capture:
       jpeg_quality: [80, 92]
       noise_sigma: [1.0, 4.0]
       distort: true
-      masks: true
+      masks: false
     scene:
       clutter_min: 3
       clutter_max: 8
@@ -3787,31 +8771,33 @@ flights:
       ambient: [0.15, 0.35]
       shadow_size_px: 1024
       multisamples: 0
-  frames: 299
-  sha256: 4da7713584bfecf6ca6d6912f200f1bc12064a4fb409973f77bd0eb70358dc67
-- id: demo-mug-07-grid0
-  path: grid/demo-mug-07-grid0.mcap
+  frames: 12
+  sha256: ac1f5122bb099f184d839a90497536fcaea9e7d1a66b7b7c6796b9fd41aa2458
+- id: demo-mug-45-free0
+  path: free/demo-mug-45-free0.mcap
   object: mug
-  instance: mug-07
-  kind: grid-scan
+  instance: mug-45
+  kind: free-flight
   split: test
-  seed: 1343103099
+  seed: 2843537461
   params:
-    instance_index: 7
-    instance_seed: 3025282531
-    grid:
-      step_px: 10.0
-      step_multiple: 4
-      extent_px: [440.0, 260.0]
-      target_size_px: 230.0
-      frames_per_cell: 1
-      jitter_px: 1.5
-      cell_period_ns: 100000000
+    instance_index: 45
+    instance_seed: 2214718201
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
     capture:
       jpeg_quality: [80, 92]
       noise_sigma: [1.0, 4.0]
       distort: true
-      masks: true
+      masks: false
     scene:
       clutter_min: 3
       clutter_max: 8
@@ -3822,23 +8808,97 @@ flights:
       ambient: [0.15, 0.35]
       shadow_size_px: 1024
       multisamples: 0
-  frames: 299
-  sha256: 8729cc64478fbfaef0301558c58f621cd85294d9d89c041dc02d0885bb94c93c
-- id: demo-mug-08-grid0
-  path: grid/demo-mug-08-grid0.mcap
+  frames: 12
+  sha256: 8310bf1e042d61e98eeab3d1ca86455eedce28ded331f250f22cf965b6ee32a8
+- id: demo-mug-46-free0
+  path: free/demo-mug-46-free0.mcap
   object: mug
-  instance: mug-08
+  instance: mug-46
+  kind: free-flight
+  split: test
+  seed: 3683364599
+  params:
+    instance_index: 46
+    instance_seed: 2878294100
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: b139576bb508d90c3a6ddc4019ae533a024d506ae0245e1a00bc399308ab8de0
+- id: demo-mug-47-free0
+  path: free/demo-mug-47-free0.mcap
+  object: mug
+  instance: mug-47
+  kind: free-flight
+  split: test
+  seed: 2955727353
+  params:
+    instance_index: 47
+    instance_seed: 566633320
+    free:
+      frames: 12
+      frame_period_ns: 200000000
+      hover_frames: 2
+      target_size_px: [180.0, 300.0]
+      offset_sigma_px: [60.0, 35.0]
+      offset_max_px: [380.0, 220.0]
+      drift_px: 3.0
+      azimuth_jitter_rad: 0.3
+      roll_jitter_rad: 0.03
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: false
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 12
+  sha256: a32fdef0d6aa2a3d9c05b6bb5b5eab47a91d3f368c62753df6272c9763231234
+- id: demo-pen-43-grid0
+  path: grid/demo-pen-43-grid0.mcap
+  object: pen
+  instance: pen-43
   kind: grid-scan
   split: test
-  seed: 853184386
+  seed: 2150841127
   params:
-    instance_index: 8
-    instance_seed: 2780732122
+    instance_index: 43
+    instance_seed: 2167457239
     grid:
       step_px: 10.0
-      step_multiple: 4
-      extent_px: [440.0, 260.0]
-      target_size_px: 230.0
+      step_multiple: 6
+      extent_px: [360.0, 200.0]
+      target_size_px: 250.0
       frames_per_cell: 1
       jitter_px: 1.5
       cell_period_ns: 100000000
@@ -3857,5 +8917,845 @@ flights:
       ambient: [0.15, 0.35]
       shadow_size_px: 1024
       multisamples: 0
-  frames: 299
-  sha256: a8460b818953e9e8909abde9c687c9bc05be64c6f6d8d3b454c7bf5a61d4f611
+  frames: 91
+  sha256: f342bf07f83e43b9601e35780b0c6e619c3763560e8a14b4bdad67fcf8ca59ae
+- id: demo-pen-44-grid0
+  path: grid/demo-pen-44-grid0.mcap
+  object: pen
+  instance: pen-44
+  kind: grid-scan
+  split: test
+  seed: 1033573167
+  params:
+    instance_index: 44
+    instance_seed: 2654585977
+    grid:
+      step_px: 10.0
+      step_multiple: 6
+      extent_px: [360.0, 200.0]
+      target_size_px: 250.0
+      frames_per_cell: 1
+      jitter_px: 1.5
+      cell_period_ns: 100000000
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: true
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 91
+  sha256: 850ef57c6525faeb4125133f533bfe066797f9661a2f14eed15400f5e2e5ecfc
+- id: demo-pen-45-grid0
+  path: grid/demo-pen-45-grid0.mcap
+  object: pen
+  instance: pen-45
+  kind: grid-scan
+  split: test
+  seed: 1296224014
+  params:
+    instance_index: 45
+    instance_seed: 2530600402
+    grid:
+      step_px: 10.0
+      step_multiple: 6
+      extent_px: [360.0, 200.0]
+      target_size_px: 250.0
+      frames_per_cell: 1
+      jitter_px: 1.5
+      cell_period_ns: 100000000
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: true
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 91
+  sha256: 2f56a154c47466000941f3c4c695adf8c88a2b539ce9f38c8fe126b2376c2293
+- id: demo-pen-46-grid0
+  path: grid/demo-pen-46-grid0.mcap
+  object: pen
+  instance: pen-46
+  kind: grid-scan
+  split: test
+  seed: 2769920832
+  params:
+    instance_index: 46
+    instance_seed: 2858552126
+    grid:
+      step_px: 10.0
+      step_multiple: 6
+      extent_px: [360.0, 200.0]
+      target_size_px: 250.0
+      frames_per_cell: 1
+      jitter_px: 1.5
+      cell_period_ns: 100000000
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: true
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 91
+  sha256: 7ff06799d6d74c7d16bea89364578ab5fd83a2ee51fa00a0814c68a736ddba74
+- id: demo-pen-47-grid0
+  path: grid/demo-pen-47-grid0.mcap
+  object: pen
+  instance: pen-47
+  kind: grid-scan
+  split: test
+  seed: 742397548
+  params:
+    instance_index: 47
+    instance_seed: 1730337255
+    grid:
+      step_px: 10.0
+      step_multiple: 6
+      extent_px: [360.0, 200.0]
+      target_size_px: 250.0
+      frames_per_cell: 1
+      jitter_px: 1.5
+      cell_period_ns: 100000000
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: true
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 91
+  sha256: 6234d70365ae84ae8cb2e7f2f4fd786ff255211aeca968eb3e39b99f12db4774
+- id: demo-box-43-grid0
+  path: grid/demo-box-43-grid0.mcap
+  object: box
+  instance: box-43
+  kind: grid-scan
+  split: test
+  seed: 1878312513
+  params:
+    instance_index: 43
+    instance_seed: 2652832585
+    grid:
+      step_px: 10.0
+      step_multiple: 6
+      extent_px: [360.0, 200.0]
+      target_size_px: 250.0
+      frames_per_cell: 1
+      jitter_px: 1.5
+      cell_period_ns: 100000000
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: true
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 91
+  sha256: de1f100497cc99414dde23f2e79cc9cf24bfd3a02aa587d58f2a9610e1d1c8d6
+- id: demo-box-44-grid0
+  path: grid/demo-box-44-grid0.mcap
+  object: box
+  instance: box-44
+  kind: grid-scan
+  split: test
+  seed: 3459632222
+  params:
+    instance_index: 44
+    instance_seed: 260563285
+    grid:
+      step_px: 10.0
+      step_multiple: 6
+      extent_px: [360.0, 200.0]
+      target_size_px: 250.0
+      frames_per_cell: 1
+      jitter_px: 1.5
+      cell_period_ns: 100000000
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: true
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 91
+  sha256: c3599fe2cd1db329051c6d8b51d6eba88e136361e9c7218017ba243dfe8aa3d4
+- id: demo-box-45-grid0
+  path: grid/demo-box-45-grid0.mcap
+  object: box
+  instance: box-45
+  kind: grid-scan
+  split: test
+  seed: 1787075506
+  params:
+    instance_index: 45
+    instance_seed: 3660625987
+    grid:
+      step_px: 10.0
+      step_multiple: 6
+      extent_px: [360.0, 200.0]
+      target_size_px: 250.0
+      frames_per_cell: 1
+      jitter_px: 1.5
+      cell_period_ns: 100000000
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: true
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 91
+  sha256: bd1d6953bb1cef9fa0dffbd6e048befd351d510ca2e2309d354079627664aa41
+- id: demo-box-46-grid0
+  path: grid/demo-box-46-grid0.mcap
+  object: box
+  instance: box-46
+  kind: grid-scan
+  split: test
+  seed: 2760530637
+  params:
+    instance_index: 46
+    instance_seed: 1246593101
+    grid:
+      step_px: 10.0
+      step_multiple: 6
+      extent_px: [360.0, 200.0]
+      target_size_px: 250.0
+      frames_per_cell: 1
+      jitter_px: 1.5
+      cell_period_ns: 100000000
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: true
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 91
+  sha256: 622db7af6ff6ed2b011b278e0eea0c72764dc43b194e6693407698bfb008b46d
+- id: demo-box-47-grid0
+  path: grid/demo-box-47-grid0.mcap
+  object: box
+  instance: box-47
+  kind: grid-scan
+  split: test
+  seed: 855580145
+  params:
+    instance_index: 47
+    instance_seed: 4078194285
+    grid:
+      step_px: 10.0
+      step_multiple: 6
+      extent_px: [360.0, 200.0]
+      target_size_px: 250.0
+      frames_per_cell: 1
+      jitter_px: 1.5
+      cell_period_ns: 100000000
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: true
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 91
+  sha256: 85d257e36dfe5ae53cf88dc627c2047207f7c16a3e4061bfc5a0d531080abd1b
+- id: demo-circle-43-grid0
+  path: grid/demo-circle-43-grid0.mcap
+  object: circle
+  instance: circle-43
+  kind: grid-scan
+  split: test
+  seed: 3254584128
+  params:
+    instance_index: 43
+    instance_seed: 4072990479
+    grid:
+      step_px: 10.0
+      step_multiple: 6
+      extent_px: [360.0, 200.0]
+      target_size_px: 250.0
+      frames_per_cell: 1
+      jitter_px: 1.5
+      cell_period_ns: 100000000
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: true
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 91
+  sha256: 21c086ed9af50516c8e7aaae52b30cb38dfa7a4c931aae3f4e0f64eea11e69bb
+- id: demo-circle-44-grid0
+  path: grid/demo-circle-44-grid0.mcap
+  object: circle
+  instance: circle-44
+  kind: grid-scan
+  split: test
+  seed: 3820167414
+  params:
+    instance_index: 44
+    instance_seed: 1467129153
+    grid:
+      step_px: 10.0
+      step_multiple: 6
+      extent_px: [360.0, 200.0]
+      target_size_px: 250.0
+      frames_per_cell: 1
+      jitter_px: 1.5
+      cell_period_ns: 100000000
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: true
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 91
+  sha256: 4fdb5f11a3f5211e8001827b46add95e8983c3aac2a9c3a7cef1967aacf98965
+- id: demo-circle-45-grid0
+  path: grid/demo-circle-45-grid0.mcap
+  object: circle
+  instance: circle-45
+  kind: grid-scan
+  split: test
+  seed: 3237351119
+  params:
+    instance_index: 45
+    instance_seed: 1286091339
+    grid:
+      step_px: 10.0
+      step_multiple: 6
+      extent_px: [360.0, 200.0]
+      target_size_px: 250.0
+      frames_per_cell: 1
+      jitter_px: 1.5
+      cell_period_ns: 100000000
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: true
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 91
+  sha256: bb3a3831bcf59d177de555094bdb575f8237a140f7bafc989788907ea2dcf93a
+- id: demo-circle-46-grid0
+  path: grid/demo-circle-46-grid0.mcap
+  object: circle
+  instance: circle-46
+  kind: grid-scan
+  split: test
+  seed: 2049610780
+  params:
+    instance_index: 46
+    instance_seed: 2648089133
+    grid:
+      step_px: 10.0
+      step_multiple: 6
+      extent_px: [360.0, 200.0]
+      target_size_px: 250.0
+      frames_per_cell: 1
+      jitter_px: 1.5
+      cell_period_ns: 100000000
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: true
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 91
+  sha256: 3963c345dadd34b69a4792476b7835a1d7e05c482e444b1916d690972f145f64
+- id: demo-circle-47-grid0
+  path: grid/demo-circle-47-grid0.mcap
+  object: circle
+  instance: circle-47
+  kind: grid-scan
+  split: test
+  seed: 1960583629
+  params:
+    instance_index: 47
+    instance_seed: 4058835499
+    grid:
+      step_px: 10.0
+      step_multiple: 6
+      extent_px: [360.0, 200.0]
+      target_size_px: 250.0
+      frames_per_cell: 1
+      jitter_px: 1.5
+      cell_period_ns: 100000000
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: true
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 91
+  sha256: 674b29acfc0b5fbf9441af6895def77cb5ee23d4299bea204164ffe0c6bd9e12
+- id: demo-rectangle-43-grid0
+  path: grid/demo-rectangle-43-grid0.mcap
+  object: rectangle
+  instance: rectangle-43
+  kind: grid-scan
+  split: test
+  seed: 2294046820
+  params:
+    instance_index: 43
+    instance_seed: 2849651000
+    grid:
+      step_px: 10.0
+      step_multiple: 6
+      extent_px: [360.0, 200.0]
+      target_size_px: 250.0
+      frames_per_cell: 1
+      jitter_px: 1.5
+      cell_period_ns: 100000000
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: true
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 91
+  sha256: fb7ff360fb7461af933b8efc413cdba17b4131254b05d5dd88258485ea536d44
+- id: demo-rectangle-44-grid0
+  path: grid/demo-rectangle-44-grid0.mcap
+  object: rectangle
+  instance: rectangle-44
+  kind: grid-scan
+  split: test
+  seed: 3710671148
+  params:
+    instance_index: 44
+    instance_seed: 3269295806
+    grid:
+      step_px: 10.0
+      step_multiple: 6
+      extent_px: [360.0, 200.0]
+      target_size_px: 250.0
+      frames_per_cell: 1
+      jitter_px: 1.5
+      cell_period_ns: 100000000
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: true
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 91
+  sha256: 9a3b7cfeb82594ff5f9b2619f3c691b9236c8797931b4ee5964d224d4ad0007e
+- id: demo-rectangle-45-grid0
+  path: grid/demo-rectangle-45-grid0.mcap
+  object: rectangle
+  instance: rectangle-45
+  kind: grid-scan
+  split: test
+  seed: 310522042
+  params:
+    instance_index: 45
+    instance_seed: 2492777636
+    grid:
+      step_px: 10.0
+      step_multiple: 6
+      extent_px: [360.0, 200.0]
+      target_size_px: 250.0
+      frames_per_cell: 1
+      jitter_px: 1.5
+      cell_period_ns: 100000000
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: true
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 91
+  sha256: e1dee480184fb10c22929273df36a5182a04a39bb866bca861690290d29efe59
+- id: demo-rectangle-46-grid0
+  path: grid/demo-rectangle-46-grid0.mcap
+  object: rectangle
+  instance: rectangle-46
+  kind: grid-scan
+  split: test
+  seed: 429854045
+  params:
+    instance_index: 46
+    instance_seed: 3138490391
+    grid:
+      step_px: 10.0
+      step_multiple: 6
+      extent_px: [360.0, 200.0]
+      target_size_px: 250.0
+      frames_per_cell: 1
+      jitter_px: 1.5
+      cell_period_ns: 100000000
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: true
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 91
+  sha256: aeef9cd60a5484d830daf5f7dc68a856509188acc3391f073a94ee7bbf1d21dd
+- id: demo-rectangle-47-grid0
+  path: grid/demo-rectangle-47-grid0.mcap
+  object: rectangle
+  instance: rectangle-47
+  kind: grid-scan
+  split: test
+  seed: 3904993250
+  params:
+    instance_index: 47
+    instance_seed: 1902321371
+    grid:
+      step_px: 10.0
+      step_multiple: 6
+      extent_px: [360.0, 200.0]
+      target_size_px: 250.0
+      frames_per_cell: 1
+      jitter_px: 1.5
+      cell_period_ns: 100000000
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: true
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 91
+  sha256: 01a147ae25f9ebb5dfc26dbb4511c9d340a1053bd3036df626a57776a0dd8126
+- id: demo-mug-43-grid0
+  path: grid/demo-mug-43-grid0.mcap
+  object: mug
+  instance: mug-43
+  kind: grid-scan
+  split: test
+  seed: 2965578023
+  params:
+    instance_index: 43
+    instance_seed: 3257842521
+    grid:
+      step_px: 10.0
+      step_multiple: 6
+      extent_px: [360.0, 200.0]
+      target_size_px: 250.0
+      frames_per_cell: 1
+      jitter_px: 1.5
+      cell_period_ns: 100000000
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: true
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 91
+  sha256: 9014d79674130ab930b9d4b6cb00c391e459b8a80ddc56b0dfb8b74663715c3b
+- id: demo-mug-44-grid0
+  path: grid/demo-mug-44-grid0.mcap
+  object: mug
+  instance: mug-44
+  kind: grid-scan
+  split: test
+  seed: 2118831625
+  params:
+    instance_index: 44
+    instance_seed: 2906431790
+    grid:
+      step_px: 10.0
+      step_multiple: 6
+      extent_px: [360.0, 200.0]
+      target_size_px: 250.0
+      frames_per_cell: 1
+      jitter_px: 1.5
+      cell_period_ns: 100000000
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: true
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 91
+  sha256: 528916b9b5e5d79ca0ee3829a7862feb619ce8f4c72e8ff2e91cfce10d4ea7f1
+- id: demo-mug-45-grid0
+  path: grid/demo-mug-45-grid0.mcap
+  object: mug
+  instance: mug-45
+  kind: grid-scan
+  split: test
+  seed: 3903965440
+  params:
+    instance_index: 45
+    instance_seed: 2214718201
+    grid:
+      step_px: 10.0
+      step_multiple: 6
+      extent_px: [360.0, 200.0]
+      target_size_px: 250.0
+      frames_per_cell: 1
+      jitter_px: 1.5
+      cell_period_ns: 100000000
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: true
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 91
+  sha256: 490fead385489851f3ee47aaaaad98df3f37b90b5e3dadac38cdb09ad31f02c2
+- id: demo-mug-46-grid0
+  path: grid/demo-mug-46-grid0.mcap
+  object: mug
+  instance: mug-46
+  kind: grid-scan
+  split: test
+  seed: 3520150385
+  params:
+    instance_index: 46
+    instance_seed: 2878294100
+    grid:
+      step_px: 10.0
+      step_multiple: 6
+      extent_px: [360.0, 200.0]
+      target_size_px: 250.0
+      frames_per_cell: 1
+      jitter_px: 1.5
+      cell_period_ns: 100000000
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: true
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 91
+  sha256: 7e981402c960424e9d569dfe5ec437791dd42d1c2d8421801f1cf3268ede0835
+- id: demo-mug-47-grid0
+  path: grid/demo-mug-47-grid0.mcap
+  object: mug
+  instance: mug-47
+  kind: grid-scan
+  split: test
+  seed: 3517204870
+  params:
+    instance_index: 47
+    instance_seed: 566633320
+    grid:
+      step_px: 10.0
+      step_multiple: 6
+      extent_px: [360.0, 200.0]
+      target_size_px: 250.0
+      frames_per_cell: 1
+      jitter_px: 1.5
+      cell_period_ns: 100000000
+    capture:
+      jpeg_quality: [80, 92]
+      noise_sigma: [1.0, 4.0]
+      distort: true
+      masks: true
+    scene:
+      clutter_min: 3
+      clutter_max: 8
+      clutter_radius_m: [0.26, 0.75]
+      view_azimuth_rad: [-3.141592653589793, 3.141592653589793]
+      pitch_rad: [0.5235987755982988, 0.8726646259971648]
+      light_diffuse: [0.45, 0.9]
+      ambient: [0.15, 0.35]
+      shadow_size_px: 1024
+      multisamples: 0
+  frames: 91
+  sha256: 0f7fcf09e43925a0bf593177c7374b939dce1ce8fce1451c8348565a64a4b6dc

@@ -5,12 +5,13 @@ in the run's ``config.json``, else the ``--preset``. The run folder gets
 ``config.json``, ``metrics.csv``, ``curves.png`` and ``checkpoints/{best,last}.*``
 (see :mod:`avlogs.models.train`).
 
-Segmentation is off by default (``--segment none``): the simulator's frames are
-already object-centred on a simple floor, the paper's OpenCV segmentation is a
-perception-layer choice that the replay must then match exactly, and a segmenter that
-fails on a frame silently teaches the CNN blank images. ``--segment hsv|grabcut`` runs
-:func:`avlogs.perception.segment` on every decoded frame before resizing (the choice is
-saved in ``config.json`` and enters the frame cache key; ``avlogs eval`` reuses it).
+Frames are segmented as the paper did (background removed with OpenCV) before
+resizing: ``--segment border`` (the default, the border-colour model of
+:func:`avlogs.perception.segment`: mean IoU 0.9 against the simulator's ground-truth
+masks, ``benchmarks/segmentation.py``), ``hsv``, ``grabcut``, or ``none`` for raw frames.
+The choice is saved in ``config.json`` and enters the frame cache key; ``avlogs eval``
+and ``avlogs replay`` reuse it, so the classifier always sees views as it saw training
+frames.
 """
 
 from __future__ import annotations
@@ -107,7 +108,8 @@ def add_parser(sub: Any) -> None:
         "--segment",
         choices=["none", "border", "hsv", "grabcut"],
         default=None,
-        help="segment frames before training with avlogs.perception (none: raw frames)",
+        help="segment frames before training with avlogs.perception (default border;"
+        " none: raw frames)",
     )
     p.add_argument(
         "--kinds",
@@ -282,7 +284,7 @@ def run(args: argparse.Namespace) -> int:
         train_refs, val_refs, val_source = list(kept), list(held), "held-out"
     test_refs = [r for r in refs if r.split == Split.TEST]
 
-    seg_name = str(_pick(args.segment, sdata.get("segmentation"), "none"))
+    seg_name = str(_pick(args.segment, sdata.get("segmentation"), "border"))
     cache_dir: Path | None = None
     if not args.no_cache:
         cache_dir = Path(_pick(args.cache_dir, sdata.get("cache_dir"), str(default_cache_dir())))

@@ -209,11 +209,12 @@ class TrainConfig:
 
 
 #: Training presets: (network, training) defaults for ``avlogs train --preset``. ``tiny``
-#: is a seconds-long smoke run, ``demo`` a minutes-long CPU run at 120x214, ``paper`` the
+#: is a seconds-long smoke run, ``demo`` a minutes-long CPU run at 60x107, ``paper`` the
 #: paper's 460x856 colour input and 100 epochs.
 TRAIN_PRESETS: Final[dict[str, tuple[CnnConfig, TrainConfig]]] = {
     "tiny": (CnnConfig(), TrainConfig(epochs=2, batch_size=4)),
-    "demo": (CnnConfig(), TrainConfig(epochs=15, batch_size=32)),
+    # 60x107 trains ~4x faster than 120x214, which buys data (40 instances per class).
+    "demo": (CnnConfig(height_px=60, width_px=107), TrainConfig(epochs=20, batch_size=32)),
     "paper": (CnnConfig.paper(), TrainConfig(epochs=100, batch_size=16)),
 }
 

@@ -86,15 +86,28 @@ PRESETS: Final[dict[str, PresetConfig]] = {
         capture=CaptureConfig(masks=True),
         grid_capture=CaptureConfig(masks=True),
     ),
+    # demo: diversity over quantity (DESIGN §8). Many instances, each one short free
+    # flight in its own scene (6 waypoints x 2 frames), so the CNN sees 40 instances per
+    # class. Free-flight offsets are near-centred (sigma 60 x 35 px) while the grids reach
+    # +-360 x +-180 px (extent 360 x 200) with a 250-px object, so edge cells show it
+    # partly out of frame:
+    # centring the object (active) moves a view toward what the CNN was trained on.
+    # 5 unseen test instances per class with one 13 x 7 grid (60-px cells) each: 25 grids,
+    # the clusters of the flight bootstrap. 5,155 frames, ~3.5 min on 2 busy cores.
     "demo": PresetConfig(
         name="demo",
-        train_instances=5,
-        val_instances=1,
-        test_instances=3,
-        free_flights_per_instance=2,
-        free=FreeFlightConfig(frames=30),
+        train_instances=40,
+        val_instances=3,
+        test_instances=5,
+        free_flights_per_instance=1,
+        free=FreeFlightConfig(
+            frames=12,
+            hover_frames=2,
+            target_size_px=(180.0, 300.0),
+            offset_sigma_px=(60.0, 35.0),
+        ),
         grids_per_test_instance=1,
-        grid=GridScanConfig(step_multiple=4),
+        grid=GridScanConfig(step_multiple=6, extent_px=(360.0, 200.0), target_size_px=250.0),
         grid_capture=CaptureConfig(masks=True),
     ),
     "paper": PresetConfig(
