@@ -123,8 +123,9 @@ def plot_episode_strip(
             names, values = probs[t]
             k = int(np.argmax(values))
             text = f"step {len(tiles)}: {names[k]} {values[k]:.2f}"
-            cv2.putText(img, text, (8, 22), cv2.FONT_HERSHEY_SIMPLEX, 0.6, (0, 0, 0), 3)
-            cv2.putText(img, text, (8, 22), cv2.FONT_HERSHEY_SIMPLEX, 0.6, (255, 255, 255), 1)
+            (w, h), _ = cv2.getTextSize(text, cv2.FONT_HERSHEY_SIMPLEX, 0.6, 1)
+            cv2.rectangle(img, (0, 0), (w + 16, h + 16), (0, 0, 0), -1)
+            cv2.putText(img, text, (8, h + 8), cv2.FONT_HERSHEY_SIMPLEX, 0.6, (255, 255, 255), 1)
         tiles.append(img)
     if not tiles:
         raise ReportError(f"Episode {episode_path} has no frames to draw.")
