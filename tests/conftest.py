@@ -103,3 +103,40 @@ def make_flight(tmp_path: Path) -> Callable[..., WrittenFlight]:
         return WrittenFlight(path, meta, stamps, jpegs, poses)
 
     return factory
+
+
+def render_grid_and_free(root: Path, frames_per_cell: int = 1) -> dict[str, Path]:
+    """Render a 7x5-cell mug grid (40 px cells) and a 3-frame pen free flight.
+
+    The real simulator and writer; used by the replay and viewer fixtures.
+    """
+    from avlogs.sim.flights import FlightSpec, FreeFlightConfig, GridScanConfig, generate_flight
+
+    grid = FlightSpec(
+        flight_id="mug-grid",
+        label="mug",
+        instance_index=3,
+        instance_seed=11,
+        kind=FlightKind.GRID_SCAN,
+        split=Split.TEST,
+        seed=5,
+        grid=GridScanConfig(
+            step_multiple=4, extent_px=(120.0, 80.0), frames_per_cell=frames_per_cell
+        ),
+    )
+    free = FlightSpec(
+        flight_id="pen-free",
+        label="pen",
+        instance_index=1,
+        instance_seed=3,
+        kind=FlightKind.FREE_FLIGHT,
+        split=Split.TRAIN,
+        seed=6,
+        free=FreeFlightConfig(frames=3, hover_frames=2),
+    )
+    out = {}
+    for spec in (grid, free):
+        path = root / f"{spec.flight_id}.mcap"
+        generate_flight(spec, path)
+        out[spec.flight_id] = path
+    return out

@@ -13,7 +13,6 @@ from __future__ import annotations
 import argparse
 import hashlib
 import json
-import os
 import sys
 import time
 from collections.abc import Callable
@@ -22,6 +21,7 @@ from pathlib import Path
 from typing import Any, Final
 
 from avlogs.errors import ConfigError
+from avlogs.io.atomic import write_atomic
 
 #: Pipeline presets: the dataset, training and replay settings of each.
 PIPELINE_PRESETS: Final[dict[str, dict[str, Any]]] = {
@@ -106,10 +106,8 @@ def _stage(
     ctx.log(f"{name}: running")
     t0 = time.time()
     work()
-    marker.parent.mkdir(parents=True, exist_ok=True)
-    tmp = marker.with_name(marker.name + ".tmp")
-    tmp.write_text(json.dumps({"key": k, "inputs": key, "seconds": round(time.time() - t0, 1)}))
-    os.replace(tmp, marker)
+    record = {"key": k, "inputs": key, "seconds": round(time.time() - t0, 1)}
+    write_atomic(marker, json.dumps(record, default=str))
     ctx.log(f"{name}: done in {time.time() - t0:.0f} s")
 
 

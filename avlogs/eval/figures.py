@@ -16,6 +16,7 @@ import pandas as pd
 
 from avlogs.errors import EvalError
 from avlogs.eval.metrics import accuracy, row_normalise
+from avlogs.io.atomic import atomic_path
 
 __all__ = ["draw_confusion", "plot_confusion", "plot_training_curves", "pyplot", "save_figure"]
 
@@ -32,10 +33,8 @@ def pyplot() -> Any:
 
 def save_figure(fig: Any, path: Path) -> None:
     """Save a figure as PNG atomically."""
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(path.name + ".tmp.png")
-    fig.savefig(tmp, dpi=110)
-    os.replace(tmp, path)
+    with atomic_path(path, ".png") as tmp:
+        fig.savefig(tmp, dpi=110)
 
 
 def plot_training_curves(history: pd.DataFrame, path: str | os.PathLike[str]) -> Path:

@@ -12,7 +12,6 @@ from __future__ import annotations
 
 import hashlib
 import os
-import tempfile
 from dataclasses import dataclass, field
 from pathlib import Path, PurePosixPath
 from typing import Any, Final
@@ -20,6 +19,7 @@ from typing import Any, Final
 import yaml
 
 from avlogs.errors import ConfigError
+from avlogs.io.atomic import write_atomic
 from avlogs.types import DEFAULT_CLASSES, FlightKind, Split
 
 __all__ = [
@@ -309,17 +309,7 @@ def save_manifest(manifest: Manifest, path: str | os.PathLike[str]) -> Path:
     target = Path(path)
     target.parent.mkdir(parents=True, exist_ok=True)
     text = yaml.safe_dump(manifest.to_dict(), sort_keys=False, default_flow_style=None, width=100)
-    fd, tmp = tempfile.mkstemp(prefix=target.name + ".", suffix=".tmp", dir=target.parent)
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8") as f:
-            f.write(text)
-            f.flush()
-            os.fsync(f.fileno())
-        os.replace(tmp, target)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
-    return target
+    return write_atomic(target, text)
 
 
 def verify_manifest(manifest: Manifest, root: str | os.PathLike[str]) -> list[Problem]:

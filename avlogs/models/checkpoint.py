@@ -20,7 +20,6 @@ from __future__ import annotations
 import hashlib
 import json
 import os
-import tempfile
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Final
@@ -32,6 +31,7 @@ from safetensors.torch import save as st_save
 from torch import nn
 
 from avlogs.errors import ModelError
+from avlogs.io.atomic import write_atomic
 from avlogs.models.config import CnnConfig
 from avlogs.models.network import PaperCnn, build_model
 
@@ -88,16 +88,7 @@ def checkpoint_paths(stem: str | os.PathLike[str]) -> tuple[Path, Path, Path]:
 
 
 def _write_atomic(path: Path, data: bytes) -> None:
-    fd, tmp = tempfile.mkstemp(prefix=path.name + ".", suffix=".tmp", dir=path.parent)
-    try:
-        with os.fdopen(fd, "wb") as f:
-            f.write(data)
-            f.flush()
-            os.fsync(f.fileno())
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
+    write_atomic(path, data)
 
 
 def optimizer_state_to_tensors(

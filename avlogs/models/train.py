@@ -32,7 +32,6 @@ import json
 import math
 import os
 import sys
-import tempfile
 import time
 from collections.abc import Callable
 from dataclasses import asdict, dataclass, field, replace
@@ -49,6 +48,7 @@ from tqdm import tqdm
 
 from avlogs._version import __version__
 from avlogs.errors import ModelError
+from avlogs.io.atomic import write_atomic
 from avlogs.models.checkpoint import (
     checkpoint_paths,
     load_checkpoint,
@@ -404,14 +404,7 @@ def load_run_config(run_dir: str | os.PathLike[str]) -> dict[str, Any]:
 
 
 def _write_text_atomic(path: Path, text: str) -> None:
-    fd, tmp = tempfile.mkstemp(prefix=path.name + ".", suffix=".tmp", dir=path.parent)
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8") as f:
-            f.write(text)
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
+    write_atomic(path, text)
 
 
 def _history_frame(rows: list[dict[str, float]]) -> pd.DataFrame:

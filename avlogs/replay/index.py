@@ -11,8 +11,8 @@ saved artefact (JSON beside the flight) keyed by the flight file's sha256.
 
 from __future__ import annotations
 
+import contextlib
 import json
-import os
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -21,6 +21,7 @@ import numpy as np
 
 from avlogs.errors import ReplayError
 from avlogs.io import Flight
+from avlogs.io.atomic import write_atomic
 from avlogs.io.manifest import file_sha256
 from avlogs.types import FlightKind, GridSpec
 
@@ -212,10 +213,6 @@ def load_or_build_view_index(
         except (ValueError, KeyError, TypeError, ReplayError):
             pass  # stale or damaged: rebuilt below
     idx = build_view_index(flight, tolerance=tolerance, flight_sha256=sha)
-    tmp = path.with_name(path.name + ".tmp")
-    try:
-        tmp.write_text(idx.to_json())
-        os.replace(tmp, path)
-    except OSError:
-        pass
+    with contextlib.suppress(OSError):  # a read-only folder: keep the index in memory
+        write_atomic(path, idx.to_json())
     return idx

@@ -10,6 +10,7 @@ from typing import Any, Final
 import pandas as pd
 
 from avlogs.errors import ReplayError
+from avlogs.io.atomic import atomic_path, write_atomic
 from avlogs.replay.run import RESULT_COLUMNS
 
 __all__ = ["CONFIG_FILE", "RESULTS_FILE", "load_results", "save_results"]
@@ -18,19 +19,13 @@ RESULTS_FILE: Final = "results.parquet"
 CONFIG_FILE: Final = "config.json"
 
 
-def _atomic_write(path: Path, write: Any) -> None:
-    tmp = path.with_name(f".{path.name}.tmp")
-    write(tmp)
-    os.replace(tmp, path)
-
-
 def save_results(out: str | os.PathLike[str], table: pd.DataFrame, config: dict[str, Any]) -> Path:
     """Write the table (parquet) and the full config (JSON) atomically into ``out``."""
     folder = Path(out)
     folder.mkdir(parents=True, exist_ok=True)
-    _atomic_write(folder / RESULTS_FILE, lambda p: table.to_parquet(p, index=False))
-    text = json.dumps(config, indent=1, sort_keys=True, default=str)
-    _atomic_write(folder / CONFIG_FILE, lambda p: p.write_text(text))
+    with atomic_path(folder / RESULTS_FILE) as tmp:
+        table.to_parquet(tmp, index=False)
+    write_atomic(folder / CONFIG_FILE, json.dumps(config, indent=1, sort_keys=True, default=str))
     return folder
 
 

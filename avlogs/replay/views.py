@@ -16,7 +16,6 @@ from __future__ import annotations
 
 import hashlib
 import json
-import os
 from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
@@ -27,6 +26,7 @@ from numpy.typing import NDArray
 
 from avlogs.errors import ReplayError
 from avlogs.io import Flight, decode_image
+from avlogs.io.atomic import atomic_path
 from avlogs.perception import Classifier, PerceptionConfig, perceive
 from avlogs.replay.index import ViewIndex
 
@@ -155,18 +155,16 @@ class PerceptionTable:
 
     def save(self, path: Path) -> None:
         """Write atomically as ``.npz``."""
-        tmp = path.with_name(path.name + ".tmp.npz")
-        path.parent.mkdir(parents=True, exist_ok=True)
-        np.savez(
-            tmp,
-            key=np.array(self.key),
-            flight_sha256=np.array(self.flight_sha256),
-            class_names=np.array(self.class_names),
-            log_times_ns=self.log_times_ns,
-            probabilities=self.probabilities,
-            regions=self.regions,
-        )
-        os.replace(tmp, path)
+        with atomic_path(path, ".npz") as tmp:
+            np.savez(
+                tmp,
+                key=np.array(self.key),
+                flight_sha256=np.array(self.flight_sha256),
+                class_names=np.array(self.class_names),
+                log_times_ns=self.log_times_ns,
+                probabilities=self.probabilities,
+                regions=self.regions,
+            )
 
     @classmethod
     def load(cls, path: Path) -> PerceptionTable:

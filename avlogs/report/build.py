@@ -31,6 +31,7 @@ from avlogs.eval.episodes import (
 )
 from avlogs.eval.figures import plot_training_curves
 from avlogs.eval.metrics import classification_table, confusion_matrix
+from avlogs.io.atomic import write_atomic
 from avlogs.replay.results import load_results
 from avlogs.report.figures import (
     plot_confusion_panels,
@@ -239,9 +240,7 @@ def _json_default(value: Any) -> Any:
 
 
 def _write(path: Path, text: str) -> None:
-    tmp = path.with_name(f".{path.name}.tmp")
-    tmp.write_text(text, encoding="utf-8")
-    os.replace(tmp, path)
+    write_atomic(path, text)
 
 
 def verdict(comparisons: dict[str, dict[str, float]]) -> str:

@@ -14,6 +14,7 @@ import pandas as pd
 from avlogs.errors import ReportError
 from avlogs.eval.figures import draw_confusion, pyplot, save_figure
 from avlogs.io import decode_image, open_flight, schema
+from avlogs.io.atomic import atomic_path
 
 __all__ = ["plot_confusion_panels", "plot_episode_strip", "plot_moves", "plot_sweep"]
 
@@ -131,8 +132,6 @@ def plot_episode_strip(
         raise ReportError(f"Episode {episode_path} has no frames to draw.")
     strip = np.concatenate(tiles, axis=1)
     out = Path(path)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    tmp = out.with_name(out.name + ".tmp.png")
-    cv2.imwrite(str(tmp), strip)
-    os.replace(tmp, out)
+    with atomic_path(out, ".png") as tmp:
+        cv2.imwrite(str(tmp), strip)
     return out

@@ -19,8 +19,7 @@ from avlogs.replay.engine import EpisodeConfig
 from avlogs.replay.index import build_view_index
 from avlogs.replay.run import ReplayConfig, replay, save_episode
 from avlogs.replay.views import ViewPerceiver
-from avlogs.sim.flights import FlightSpec, FreeFlightConfig, GridScanConfig, generate_flight
-from avlogs.types import FlightKind, Split
+from tests.conftest import render_grid_and_free
 
 #: Replay setup of the episodes the viewer tests show.
 EPISODE_CFG = ReplayConfig(
@@ -31,33 +30,7 @@ EPISODE_CFG = ReplayConfig(
 @pytest.fixture(scope="session")
 def sim_flights(tmp_path_factory: pytest.TempPathFactory) -> dict[str, Path]:
     """A 7x5-cell mug grid (40 px cells, 1 frame per cell) and a 3-frame free flight."""
-    root = tmp_path_factory.mktemp("viz")
-    grid = FlightSpec(
-        flight_id="mug-grid",
-        label="mug",
-        instance_index=3,
-        instance_seed=11,
-        kind=FlightKind.GRID_SCAN,
-        split=Split.TEST,
-        seed=5,
-        grid=GridScanConfig(step_multiple=4, extent_px=(120.0, 80.0), frames_per_cell=1),
-    )
-    free = FlightSpec(
-        flight_id="pen-free",
-        label="pen",
-        instance_index=1,
-        instance_seed=3,
-        kind=FlightKind.FREE_FLIGHT,
-        split=Split.TRAIN,
-        seed=6,
-        free=FreeFlightConfig(frames=3, hover_frames=2),
-    )
-    out = {}
-    for spec in (grid, free):
-        path = root / f"{spec.flight_id}.mcap"
-        generate_flight(spec, path)
-        out[spec.flight_id] = path
-    return out
+    return render_grid_and_free(tmp_path_factory.mktemp("viz"), frames_per_cell=1)
 
 
 @pytest.fixture(scope="session")
