@@ -1,10 +1,79 @@
-"""Replay: view index, controllers, the step loop and the perception cache.
+"""Replay: view index, perception cache, controllers, the step loop, results.
 
-Starts a controller at a cell of a grid-scan flight's lattice and answers each commanded
-move with the logged view where it lands (see DESIGN.md section 5). Not implemented yet:
-this layer lands with the replay issue.
+A controller starts at a cell of a grid-scan flight's lattice and each commanded move is
+answered with the logged view where it lands, so controllers, thresholds and models are
+evaluated counterfactually without flying. :func:`build_view_index` maps logged views to
+cells; :class:`ViewPerceiver` perceives a view (cached per flight, model and config);
+:func:`run_episode` is the step loop; :func:`replay` runs many episodes over many grids
+into a results table; :func:`estimate_grid` / :func:`bin_flight` make a real free
+flight replayable.
 """
 
 from __future__ import annotations
 
-__all__: list[str] = []
+from avlogs.replay.binning import bin_flight, estimate_grid
+from avlogs.replay.controllers import (
+    ActiveConfig,
+    ActiveController,
+    Controller,
+    Move,
+    Observation,
+    OracleController,
+    PassiveController,
+    RandomController,
+)
+from avlogs.replay.engine import Episode, EpisodeConfig, Step, run_episode
+from avlogs.replay.index import ViewIndex, build_view_index, load_or_build_view_index
+from avlogs.replay.model import perceiver_from_run
+from avlogs.replay.results import load_results, save_results
+from avlogs.replay.run import (
+    MODES,
+    RESULT_COLUMNS,
+    GridReplay,
+    ReplayConfig,
+    prepare_caches,
+    replay,
+    save_episode,
+)
+from avlogs.replay.views import (
+    CachedViews,
+    LiveViews,
+    PerceptionTable,
+    ViewPerceiver,
+    ViewPerception,
+)
+
+__all__ = [
+    "MODES",
+    "RESULT_COLUMNS",
+    "ActiveConfig",
+    "ActiveController",
+    "CachedViews",
+    "Controller",
+    "Episode",
+    "EpisodeConfig",
+    "GridReplay",
+    "LiveViews",
+    "Move",
+    "Observation",
+    "OracleController",
+    "PassiveController",
+    "PerceptionTable",
+    "RandomController",
+    "ReplayConfig",
+    "Step",
+    "ViewIndex",
+    "ViewPerceiver",
+    "ViewPerception",
+    "bin_flight",
+    "build_view_index",
+    "estimate_grid",
+    "load_or_build_view_index",
+    "load_results",
+    "perceiver_from_run",
+    "prepare_caches",
+    "replay",
+    "run_episode",
+    "save_episode",
+    "save_results",
+]
