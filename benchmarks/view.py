@@ -26,9 +26,9 @@ import rerun as rr
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from _harness import Row, interleave, median, paired_ratio, print_table, write_result
+from io_read import write_log  # the same log layout as the I/O benchmark
 
-from avlogs.io import FlightWriter, encode_jpeg, open_flight
-from avlogs.types import FlightKind, FlightMeta, FlightSource, Pose
+from avlogs.io import encode_jpeg, open_flight
 from avlogs.viz import ViewConfig, record_flights
 
 
@@ -43,15 +43,6 @@ def make_frames(n: int, distinct: int = 40, seed: int = 0) -> list[bytes]:
         cv2.rectangle(img, (300 + i, 150), (560 + i, 380), (40, 40, 200), -1)
         pool.append(encode_jpeg(img, 90))
     return [pool[i % len(pool)] for i in range(n)]
-
-
-def write_log(path: Path, jpegs: list[bytes]) -> None:
-    meta = FlightMeta("bench", "box", FlightKind.FREE_FLIGHT, FlightSource.SIM)
-    with FlightWriter(path, meta) as w:
-        for i, j in enumerate(jpegs):
-            t = 10**18 + i * 33_333_333
-            w.add_frame(t, j)
-            w.add_pose(t, Pose((0.001 * i, 0.0, -1.0)))
 
 
 def main() -> None:
