@@ -196,7 +196,10 @@ def run(args: argparse.Namespace) -> int:
     }
     save_results(out, results, config)
     if args.save_episodes > 0:
-        _save_episodes(out, flights, grids_by_mode, perceiver.class_names, base, args.save_episodes)
+        saved = _save_episodes(
+            out, flights, grids_by_mode, perceiver.class_names, base, args.save_episodes
+        )
+        _record(saved, out / "episodes" / "episodes.rrd", args.quiet)
     _print_summary(results)
     print(f"results in {out / 'results.parquet'}")
     return 0
@@ -209,10 +212,11 @@ def _save_episodes(
     class_names: tuple[str, ...],
     base: ReplayConfig,
     count: int,
-) -> None:
+) -> list[Path]:
     """Write ``count`` episodes per mode (first threshold), round-robin over the grids."""
     folder = out / "episodes"
     folder.mkdir(parents=True, exist_ok=True)
+    paths: list[Path] = []
     opened = [open_flight(f) for f in flights]
     indexes = [load_or_build_view_index(f, tolerance=base.tolerance) for f in opened]
     for mode, grids in grids_by_mode.items():
@@ -227,6 +231,22 @@ def _save_episodes(
             g = grids[i]
             path = folder / f"{g.flight_id}-{mode}-{k:04d}.mcap"
             save_episode(path, opened[i], indexes[i], g.episodes[k], class_names, cfg, k)
+            paths.append(path)
+    return paths
+
+
+def _record(paths: list[Path], out: Path, quiet: bool) -> None:
+    """A rerun recording of the saved episodes (skipped, with a warning, without rerun)."""
+    from avlogs.errors import ViewError
+    from avlogs.viz import record_flights
+
+    def warn(text: str) -> None:
+        print(f"warning: {text}", file=sys.stderr)
+
+    try:
+        record_flights(paths, out, warn=None if quiet else warn)
+    except ViewError as err:
+        warn(f"no rerun recording of the episodes: {err}")
 
 
 def _print_summary(results: pd.DataFrame) -> None:

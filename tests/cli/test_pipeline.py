@@ -39,9 +39,12 @@ def test_pipeline_outputs(tiny_pipeline: Path):
     assert set(table["mode"]) == {"passive", "active", "random", "oracle"}
     config = json.loads((tiny_pipeline / "replay" / "config.json").read_text())
     assert config["sweep"] == [0.5, 0.7] and config["thresholds"] == [0.9]
-    rrd = report / "episodes.rrd"
-    res = subprocess.run([str(RERUN), "rrd", "verify", str(rrd)], capture_output=True, check=False)
-    assert res.returncode == 0, res.stderr
+    # The pipeline's recording of active episodes, and replay's own of every saved one.
+    for rrd in (report / "episodes.rrd", tiny_pipeline / "replay" / "episodes" / "episodes.rrd"):
+        res = subprocess.run(
+            [str(RERUN), "rrd", "verify", str(rrd)], capture_output=True, check=False
+        )
+        assert res.returncode == 0, res.stderr
 
 
 def test_pipeline_resumes(tiny_pipeline: Path, capsys):
