@@ -17,7 +17,7 @@ from typing import IO, Any
 
 import numpy as np
 import numpy.typing as npt
-from mcap.exceptions import McapError
+from mcap.exceptions import McapError, RecordLengthLimitExceeded
 from mcap.reader import SeekingReader
 from mcap.records import Channel, Message, Schema
 
@@ -181,7 +181,7 @@ def _reader(f: IO[bytes], validate_crcs: bool) -> SeekingReader:
 
 
 def _translate(err: Exception, path: Path) -> LogFormatError:
-    if isinstance(err, McapError) and "RecordLengthLimit" in type(err).__name__:
+    if isinstance(err, RecordLengthLimitExceeded):
         return LogTruncatedError(
             f"{path} looks truncated or corrupt ({type(err).__name__}: {err}). Salvage it with"
             f" `avlogs recover {path} --out FIXED.mcap`."

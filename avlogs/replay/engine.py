@@ -21,7 +21,7 @@ budget (``budget``). Undecided episodes still record the forced argmax.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import Literal
 
 import numpy as np
@@ -117,7 +117,6 @@ class Episode:
     clamps: int
     moves: int
     path_px: float
-    extra: dict[str, float] = field(default_factory=dict)
 
 
 def fuse(probs: list[NDArray[np.float32]], fusion: Fusion) -> NDArray[np.float64]:

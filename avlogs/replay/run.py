@@ -20,6 +20,7 @@ from typing import Any, Final, Literal
 import numpy as np
 import pandas as pd
 
+from avlogs._version import __version__
 from avlogs.errors import ReplayError
 from avlogs.io import Flight, FlightWriter, open_flight
 from avlogs.io import messages as m
@@ -42,7 +43,7 @@ from avlogs.replay.views import (
     ViewSource,
     load_or_build_table,
 )
-from avlogs.types import FlightKind, FlightMeta, FlightSource, Pose
+from avlogs.types import FlightKind, FlightMeta, Pose
 
 __all__ = [
     "MODES",
@@ -384,13 +385,13 @@ def save_episode(
         flight_id=f"{src.flight_id}-{config.mode}-{episode_number:04d}",
         label=src.label,
         kind=FlightKind.EPISODE,
-        source=FlightSource.SIM if src.source is FlightSource.SIM else src.source,
+        source=src.source,
         camera=src.camera,
         instance=src.instance,
         split=src.split,
         grid=src.grid,
         generator="avlogs replay",
-        generator_version=src.software_version if hasattr(src, "software_version") else "",
+        generator_version=__version__,
         seed=config.seed,
         extra={
             "source_flight": src.flight_id,

@@ -11,6 +11,7 @@ from mcap.reader import make_reader
 from mcap_ros2.decoder import DecoderFactory as Ros2DecoderFactory
 from rosbags.highlevel import AnyReader
 
+from avlogs._version import __version__
 from avlogs.cli.main import main
 from avlogs.errors import ReplayError
 from avlogs.io import make_rosbag2_folder, open_flight, schema
@@ -72,6 +73,8 @@ def test_saved_episode_is_a_flight(sim_flights, perceiver, tmp_path, capsys):
     )
     f = open_flight(path)
     assert f.meta.kind.value == "episode" and f.meta.extra["source_flight"] == "mug-grid"
+    assert f.meta.generator == "avlogs replay" and f.meta.generator_version == __version__
+    assert f.meta.source is flight.meta.source and f.meta.label == "mug"
     counts = {t.topic: t.count for t in f.summary.topics}
     assert counts[schema.TOPIC_IMAGE] == len(ep.steps)
     assert counts[schema.TOPIC_PROBABILITIES] == len(ep.steps)
