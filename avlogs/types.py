@@ -18,6 +18,7 @@ from avlogs.errors import ConfigError
 __all__ = [
     "BEBOP2_CAMERA",
     "DEFAULT_CLASSES",
+    "SEGMENTATION_METHODS",
     "CameraModel",
     "FlightKind",
     "FlightMeta",
@@ -29,6 +30,10 @@ __all__ = [
 
 #: The paper's five objects, in the order used for class indices by default.
 DEFAULT_CLASSES: tuple[str, ...] = ("pen", "box", "circle", "rectangle", "mug")
+
+#: Background-removal methods of :mod:`avlogs.perception` (``none``: the frame as it is);
+#: a training run records which one its frames had, so views are segmented alike.
+SEGMENTATION_METHODS: tuple[str, ...] = ("none", "border", "hsv", "grabcut")
 
 
 class FlightKind(StrEnum):
@@ -176,6 +181,21 @@ class GridSpec:
             o[1] + s * (ix * u[1] + iy * v[1]),
             o[2] + s * (ix * u[2] + iy * v[2]),
         )
+
+    def cell_shift_px(self, focal_px: float) -> float:
+        """Image shift between neighbouring cells, in pixels: focal * spacing / standoff.
+
+        Pass ``fx_px`` for the shift along image x and ``fy_px`` along image y.
+        """
+        return focal_px * self.spacing_m / self.standoff_m
+
+    def nearest_cell(self, position_m: tuple[float, float, float]) -> tuple[int, int]:
+        """The lattice cell whose in-plane coordinates are nearest to ``position_m``
+        (not clipped to the lattice's extent)."""
+        d = [position_m[k] - self.origin_m[k] for k in range(3)]
+        u = sum(d[k] * self.u_axis[k] for k in range(3)) / self.spacing_m
+        v = sum(d[k] * self.v_axis[k] for k in range(3)) / self.spacing_m
+        return (round(u), round(v))
 
     def to_json(self) -> str:
         """Serialise to a JSON object string (the metadata record's ``grid`` field)."""

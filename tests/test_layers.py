@@ -1,5 +1,6 @@
-"""The import graph points down only: cli → report/viz → eval → replay →
-models/perception/sim → io → types/errors (HOUSE_STYLE.md, Layout)."""
+"""The import graph points down only: cli → report/viz → eval → replay → models →
+perception/sim → io → types/executor/errors (HOUSE_STYLE.md, Layout; docs/architecture.md).
+models sits above perception: training frames are segmented as views will be."""
 
 from __future__ import annotations
 
@@ -16,16 +17,17 @@ RANKS = {
     "errors": 0,
     "_version": 0,
     "types": 1,
+    "executor": 1,
     "io": 2,
     "perception": 3,
-    "models": 3,
     "sim": 3,
-    "replay": 4,
-    "eval": 5,
-    "report": 6,
-    "viz": 6,
-    "cli": 7,
-    "__main__": 8,
+    "models": 4,
+    "replay": 5,
+    "eval": 6,
+    "report": 7,
+    "viz": 7,
+    "cli": 8,
+    "__main__": 9,
 }
 
 
@@ -96,10 +98,17 @@ def test_checker_catches_an_upward_import(tmp_path: Path):
     ]
 
 
-@pytest.mark.parametrize(
-    "pair", [("perception", "models"), ("models", "perception"), ("sim", "models")]
-)
+@pytest.mark.parametrize("pair", [("perception", "sim"), ("sim", "perception")])
 def test_siblings_stay_independent(tmp_path: Path, pair: tuple[str, str]):
+    src, dst = pair
+    pkg = tmp_path / "avlogs"
+    (pkg / src).mkdir(parents=True)
+    (pkg / src / "__init__.py").write_text(f"import avlogs.{dst}\n")
+    assert upward_imports(pkg) == [f"avlogs.{src} imports avlogs.{dst}"]
+
+
+@pytest.mark.parametrize("pair", [("perception", "models"), ("sim", "models"), ("executor", "io")])
+def test_lower_layers_do_not_import_higher(tmp_path: Path, pair: tuple[str, str]):
     src, dst = pair
     pkg = tmp_path / "avlogs"
     (pkg / src).mkdir(parents=True)

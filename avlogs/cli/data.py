@@ -7,17 +7,18 @@ import sys
 from pathlib import Path
 from typing import Any
 
+from avlogs.cli._common import add_verb
 from avlogs.errors import ConfigError
 
 
 def add_parser(sub: Any) -> None:
     """Register the ``data`` verb and its ``verify`` and ``sheet`` actions."""
-    p = sub.add_parser(
+    p = add_verb(
+        sub,
         "data",
-        help="verify a dataset against its manifest, or draw a grid-scan contact sheet",
-        description="Dataset tools: `verify` checks files, checksums, labels and ids against a"
+        "verify a dataset against its manifest, or draw a grid-scan contact sheet",
+        "Dataset tools: `verify` checks files, checksums, labels and ids against a"
         " manifest; `sheet` draws a contact sheet PNG of a grid-scan flight.",
-        formatter_class=argparse.ArgumentDefaultsHelpFormatter,
     )
     actions = p.add_subparsers(dest="action", metavar="ACTION", parser_class=type(p))
     v = actions.add_parser(

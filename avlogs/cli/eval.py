@@ -16,28 +16,19 @@ import json
 from pathlib import Path
 from typing import Any
 
-from avlogs.cli.train import make_segmenter, resolve_device, set_threads
-from avlogs.errors import ConfigError, EvalError
-from avlogs.eval import evaluate_offline, save_offline
-from avlogs.models import (
-    default_cache_dir,
-    load_checkpoint,
-    load_flight_refs,
-    load_frame_set,
-    load_run_config,
-)
+from avlogs.cli._common import add_verb
 
 
 def add_parser(sub: Any) -> None:
     """Register the ``eval`` verb."""
-    p = sub.add_parser(
+    p = add_verb(
+        sub,
         "eval",
-        help="evaluate a trained CNN (offline: held-out frames, no motion)",
-        description="Evaluate a training run. --mode offline classifies the frames of a"
+        "evaluate a trained CNN (offline: held-out frames, no motion)",
+        "Evaluate a training run. --mode offline classifies the frames of a"
         " split and writes the confusion matrix (counts and row-normalised; rows are true"
         " classes), accuracy with a Wilson 95%% interval and per-class precision/recall as"
         " JSON, CSV and PNG.",
-        formatter_class=argparse.ArgumentDefaultsHelpFormatter,
     )
     p.add_argument("--mode", choices=["offline"], default="offline", help="evaluation mode")
     p.add_argument("--run", required=True, help="training run folder (from `avlogs train`)")
@@ -59,65 +50,29 @@ def add_parser(sub: Any) -> None:
 
 def run(args: argparse.Namespace) -> int:
     """Evaluate; print the accuracy line (or the JSON)."""
-    set_threads(args.threads)
-    device = resolve_device(args.device)
-    if args.batch_size < 1:
-        raise ConfigError(f"--batch-size must be >= 1, got {args.batch_size}.")
-    run_dir = Path(args.run)
-    cfg = load_run_config(run_dir)
-    data = cfg["data"]
-    ckpt_path = (
-        run_dir / "checkpoints" / args.checkpoint
-        if args.checkpoint in ("best", "last")
-        else Path(args.checkpoint)
-    )
-    ckpt = load_checkpoint(ckpt_path)
-    model = ckpt.build_model()
-    ids = set(data["flights"].get(args.split, []))
-    if not ids:
-        raise EvalError(
-            f"Run {run_dir} has no {args.split} flights (its splits: "
-            f"{ {k: len(v) for k, v in data['flights'].items()} }); pass another --split."
-        )
-    refs, _, _ = load_flight_refs(
-        args.manifest or data["manifest"], args.root or data["root"], tuple(data["kinds"])
-    )
-    missing = sorted(ids - {r.flight_id for r in refs})
-    if missing:
-        raise EvalError(
-            f"The manifest lacks {args.split} flights {missing[:5]} the run recorded; pass the "
-            "run's --manifest."
-        )
-    cache = args.cache_dir or data.get("cache_dir") or str(default_cache_dir())
-    seg = str(data.get("segmentation", "none"))
-    frames = load_frame_set(
-        refs,
-        ckpt.model_config,
-        cache_dir=cache,
-        segment=make_segmenter(seg),
-        segmentation=seg,
+    from avlogs.eval.offline import evaluate_run
+
+    result, summary, out = evaluate_run(
+        args.run,
+        split=args.split,
+        checkpoint=args.checkpoint,
+        out=args.out,
+        manifest=args.manifest,
+        root=args.root,
+        cache_dir=args.cache_dir,
+        batch_size=args.batch_size,
+        device=args.device,
+        threads=args.threads,
         workers=args.workers,
         progress=not args.quiet,
     )
-    subset = frames.subset([r for r in refs if r.flight_id in ids])
-    result = evaluate_offline(
-        model, subset, split=args.split, batch_size=args.batch_size, device=device
-    )
-    tags = [t for t in (args.split, ckpt.path.stem) if t not in ("test", "best")]
-    default_out = "-".join(["eval_offline", *tags])
-    out = Path(args.out) if args.out is not None else run_dir / default_out
-    paths = save_offline(result, out, title=f"{run_dir.name} {args.split}")
-    summary = result.summary()
-    summary["checkpoint"] = str(ckpt.path)
-    summary["epoch"] = ckpt.meta.get("epoch")
-    paths["json"].write_text(json.dumps(summary, indent=1))
     if args.json:
         print(json.dumps(summary))
     else:
         low, high = result.accuracy_ci()
         print(
             f"offline accuracy {result.accuracy:.4f} (95% CI {low:.3f}–{high:.3f}) on "
-            f"{result.n} {args.split} frames, checkpoint {ckpt.path.stem} (epoch "
-            f"{summary['epoch']}); results in {out}"
+            f"{result.n} {args.split} frames, checkpoint {Path(summary['checkpoint']).stem}"
+            f" (epoch {summary['epoch']}); results in {out}"
         )
     return 0

@@ -6,6 +6,7 @@ import argparse
 import json
 from typing import Any
 
+from avlogs.cli._common import add_verb
 from avlogs.errors import ConfigError
 from avlogs.io import open_flight
 from avlogs.replay.binning import bin_flight, estimate_grid
@@ -14,14 +15,14 @@ from avlogs.replay.index import build_view_index
 
 def add_parser(sub: Any) -> None:
     """Register the ``grid`` verb."""
-    p = sub.add_parser(
+    p = add_verb(
+        sub,
         "grid",
-        help="bin a (real) free flight's poses onto a lattice: a replayable grid scan",
-        description="Fit a lattice to a flight's camera poses (plane perpendicular to the"
+        "bin a (real) free flight's poses onto a lattice: a replayable grid scan",
+        "Fit a lattice to a flight's camera poses (plane perpendicular to the"
         " mean viewing direction, centred on the median position or --origin) and write"
         " the flight again as a grid scan; then report which cells have views, the holes"
         " and the duplicates. Replay it with `avlogs replay ... --tolerance 0.5`.",
-        formatter_class=argparse.ArgumentDefaultsHelpFormatter,
     )
     p.add_argument("flight", metavar="FLIGHT", help="an imported or simulated flight")
     p.add_argument("--out", required=True, help="the grid-scan flight to write")

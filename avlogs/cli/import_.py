@@ -6,19 +6,20 @@ import argparse
 import json
 from typing import Any
 
+from avlogs.cli._common import add_verb
 from avlogs.io.bags import DEFAULT_TOPICS, ImportConfig, ImportReport, import_log
 
 
 def add_parser(sub: Any) -> None:
     """Register the ``import`` verb."""
-    p = sub.add_parser(
+    p = add_verb(
+        sub,
         "import",
-        help="convert a ROS 1 bag, ROS 2 bag folder or MCAP log into a flight log",
-        description="Convert a real flight (ROS 1 .bag, ROS 2 bag folder with sqlite3 or"
+        "convert a ROS 1 bag, ROS 2 bag folder or MCAP log into a flight log",
+        "Convert a real flight (ROS 1 .bag, ROS 2 bag folder with sqlite3 or"
         " mcap storage, or a bare .mcap) into an avlogs flight log. Defaults follow the"
         " bebop_autonomy driver's topics; raw images are encoded to JPEG, odometry becomes"
         " the camera pose. The summary lists what was imported and what was skipped.",
-        formatter_class=argparse.ArgumentDefaultsHelpFormatter,
     )
     p.add_argument("source", metavar="SRC", help="the bag file, bag folder or .mcap")
     p.add_argument("--out", required=True, help="the flight log to write (.mcap)")

@@ -6,6 +6,7 @@ import argparse
 import json
 from typing import Any
 
+from avlogs.cli._common import add_verb
 from avlogs.io import schema as s
 from avlogs.io.poses import DEFAULT_POSE_TOLERANCE_NS, match_pose
 from avlogs.io.reader import Flight, open_flight
@@ -13,12 +14,12 @@ from avlogs.io.reader import Flight, open_flight
 
 def add_parser(sub: Any) -> None:
     """Register the ``info`` verb."""
-    p = sub.add_parser(
+    p = add_verb(
+        sub,
         "info",
-        help="describe flight logs (id, label, kind, counts, grid spec)",
-        description="Describe flight logs: id, label, kind, source, duration, frame count"
+        "describe flight logs (id, label, kind, counts, grid spec)",
+        "Describe flight logs: id, label, kind, source, duration, frame count"
         " and rate, pose coverage, topics with counts and types, grid spec.",
-        formatter_class=argparse.ArgumentDefaultsHelpFormatter,
     )
     p.add_argument("paths", nargs="+", metavar="PATH", help="flight logs (.mcap)")
     p.add_argument("--json", action="store_true", help="print one JSON object per flight")

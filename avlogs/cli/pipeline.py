@@ -20,6 +20,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Final
 
+from avlogs.cli._common import add_verb
 from avlogs.errors import ConfigError
 from avlogs.io.atomic import write_atomic
 
@@ -57,11 +58,11 @@ DEMO_MANIFEST: Final = Path(__file__).resolve().parents[2] / "data" / "manifest.
 
 def add_parser(sub: Any) -> None:
     """Register the ``pipeline`` verb."""
-    p = sub.add_parser(
+    p = add_verb(
+        sub,
         "pipeline",
-        help="simulate → train → evaluate → replay → report, resumable",
-        description=__doc__,
-        formatter_class=argparse.ArgumentDefaultsHelpFormatter,
+        "simulate → train → evaluate → replay → report, resumable",
+        __doc__,
     )
     p.add_argument("--preset", choices=sorted(PIPELINE_PRESETS), default="demo")
     p.add_argument("--out", default=None, help="output folder (default: runs/PRESET)")

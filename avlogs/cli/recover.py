@@ -7,18 +7,19 @@ import json
 from dataclasses import asdict
 from typing import Any
 
+from avlogs.cli._common import add_verb
 from avlogs.io.recover import RecoverReport, recover
 
 
 def add_parser(sub: Any) -> None:
     """Register the ``recover`` verb."""
-    p = sub.add_parser(
+    p = add_verb(
+        sub,
         "recover",
-        help="salvage the complete chunks of a truncated or damaged MCAP log",
-        description="Salvage every message of every complete, intact chunk of a truncated"
+        "salvage the complete chunks of a truncated or damaged MCAP log",
+        "Salvage every message of every complete, intact chunk of a truncated"
         " or damaged MCAP file (e.g. a flight.mcap.partial left by a crash) and rewrite a"
         " valid, indexed file. Reports messages kept per topic and where the damage starts.",
-        formatter_class=argparse.ArgumentDefaultsHelpFormatter,
     )
     p.add_argument("source", metavar="BROKEN", help="the damaged .mcap (or .mcap.partial)")
     p.add_argument("--out", required=True, metavar="FIXED", help="where to write the result")

@@ -18,6 +18,7 @@ from typing import Any, cast
 import pandas as pd
 
 from avlogs._version import __version__
+from avlogs.cli._common import add_verb
 from avlogs.errors import ConfigError
 from avlogs.io import load_manifest, manifest_root, open_flight, resolve_entry_path
 from avlogs.models import load_run_config
@@ -40,11 +41,11 @@ from avlogs.types import FlightKind
 
 def add_parser(sub: Any) -> None:
     """Register the ``replay`` verb."""
-    p = sub.add_parser(
+    p = add_verb(
+        sub,
         "replay",
-        help="replay controllers (passive, active, random, oracle) over logged grid scans",
-        description=__doc__,
-        formatter_class=argparse.ArgumentDefaultsHelpFormatter,
+        "replay controllers (passive, active, random, oracle) over logged grid scans",
+        __doc__,
     )
     p.add_argument("--run", required=True, help="a run folder made by `avlogs train`")
     p.add_argument("--checkpoint", default="best", help="best, last or a checkpoint path")

@@ -5,19 +5,20 @@ from __future__ import annotations
 import argparse
 from typing import Any
 
+from avlogs.cli._common import add_verb
 from avlogs.report import build_report
 
 
 def add_parser(sub: Any) -> None:
     """Register the ``report`` verb."""
-    p = sub.add_parser(
+    p = add_verb(
+        sub,
         "report",
-        help="write report.md / report.html with figures from replay results",
-        description="Build the report from replay results folders (written by `avlogs"
+        "write report.md / report.html with figures from replay results",
+        "Build the report from replay results folders (written by `avlogs"
         " replay --out`) and the run's offline evaluation: accuracy with grid-resampled"
         " intervals next to the paper's numbers, confusion matrices, training curves,"
         " threshold sweep, moves, an example episode.",
-        formatter_class=argparse.ArgumentDefaultsHelpFormatter,
     )
     p.add_argument("results", nargs="+", metavar="RESULTS", help="replay results folders")
     p.add_argument("--out", required=True, help="report folder")

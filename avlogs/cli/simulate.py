@@ -7,18 +7,19 @@ from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
+from avlogs.cli._common import add_verb
 from avlogs.errors import ConfigError
 
 
 def add_parser(sub: Any) -> None:
     """Register the ``simulate`` verb."""
-    p = sub.add_parser(
+    p = add_verb(
+        sub,
         "simulate",
-        help="simulate flights (a preset, or exactly the flights of a manifest)",
-        description="Render simulated flights with MuJoCo. Either --preset (writes the flights"
+        "simulate flights (a preset, or exactly the flights of a manifest)",
+        "Render simulated flights with MuJoCo. Either --preset (writes the flights"
         " and DIR/manifest.yaml) or --manifest (regenerates exactly its flights, checking"
         " sha256s). Reruns skip flights already present with the right sha256.",
-        formatter_class=argparse.ArgumentDefaultsHelpFormatter,
     )
     src = p.add_mutually_exclusive_group()
     src.add_argument(

@@ -6,21 +6,22 @@ import argparse
 import sys
 from typing import Any
 
+from avlogs.cli._common import add_verb
 from avlogs.io import schema as s
 
 
 def add_parser(sub: Any) -> None:
     """Register the ``view`` verb."""
-    p = sub.add_parser(
+    p = add_verb(
+        sub,
         "view",
-        help="write flights and replayed episodes as a rerun recording (.rrd) or spawn a viewer",
-        description="Write flights, grid scans and replayed episodes as rerun recordings (one"
+        "write flights and replayed episodes as a rerun recording (.rrd) or spawn a viewer",
+        "Write flights, grid scans and replayed episodes as rerun recordings (one"
         " per flight, all in one .rrd file): the camera image with the recomputed"
         " segmentation mask and saliency map as layers, salient regions, image centre,"
         " commanded and executed moves, class probabilities with the threshold and the"
         " decision, and the 3D scene (object, grid, camera trajectory and frustum). Open the"
         " file with `rerun FILE.rrd`.",
-        formatter_class=argparse.ArgumentDefaultsHelpFormatter,
     )
     p.add_argument("paths", nargs="+", metavar="PATH", help="flight logs or episodes (.mcap)")
     p.add_argument("--out", default=None, metavar="FILE.rrd", help="recording file to write")

@@ -30,8 +30,8 @@ from avlogs.eval.metrics import (
     wilson_interval,
 )
 from avlogs.models.dataset import FrameSet
+from avlogs.models.inference import predict_logits
 from avlogs.models.network import PaperCnn
-from avlogs.models.train import predict_logits
 
 __all__ = ["OfflineResult", "evaluate_offline", "save_offline"]
 
@@ -187,7 +187,11 @@ def evaluate_offline(
 
 
 def save_offline(
-    result: OfflineResult, out_dir: str | os.PathLike[str], *, title: str = ""
+    result: OfflineResult,
+    out_dir: str | os.PathLike[str],
+    *,
+    title: str = "",
+    extra: dict[str, Any] | None = None,
 ) -> dict[str, Path]:
     """Write the offline results into ``out_dir``.
 
@@ -195,6 +199,12 @@ def save_offline(
     ``confusion.csv`` (counts) and ``confusion_normalised.csv`` (row-normalised), both
     with true classes as rows; ``per_class.csv``; ``predictions.csv`` (one row per frame);
     ``confusion.png`` (counts and row shares).
+
+    Args:
+        result: What :func:`evaluate_offline` returned.
+        out_dir: Output folder.
+        title: Title of the confusion figure.
+        extra: More JSON-ready fields for ``offline.json`` (e.g. the checkpoint).
 
     Returns:
         The written paths by name.
@@ -219,6 +229,86 @@ def save_offline(
     )
     result.table().to_csv(paths["per_class"])
     result.predictions().to_csv(paths["predictions"], index=False)
-    paths["json"].write_text(json.dumps(result.summary(), indent=1))
+    paths["json"].write_text(json.dumps({**result.summary(), **(extra or {})}, indent=1))
     plot_confusion(result.confusion, names, paths["figure"], title=title)
     return paths
+
+
+def evaluate_run(
+    run_dir: str | os.PathLike[str],
+    *,
+    split: str = "test",
+    checkpoint: str = "best",
+    out: str | os.PathLike[str] | None = None,
+    manifest: str | os.PathLike[str] | None = None,
+    root: str | os.PathLike[str] | None = None,
+    cache_dir: str | os.PathLike[str] | None = None,
+    batch_size: int = 64,
+    device: str = "auto",
+    threads: int = 1,
+    workers: int = 1,
+    progress: bool = True,
+) -> tuple[OfflineResult, dict[str, Any], Path]:
+    """Evaluate a training run offline on the frames of one of its splits, and save it.
+
+    The run's ``config.json`` names the data (manifest, root, kinds, segmentation, the
+    flights of each split); frames come from the training cache, segmented as in
+    training. Output goes to ``out``, by default ``RUN/eval_offline`` for the test split
+    and the best checkpoint, else ``RUN/eval_offline-SPLIT-CHECKPOINT``.
+
+    Returns:
+        The result, the ``offline.json`` summary and the output folder.
+
+    Raises:
+        EvalError: The run has no such split, or the manifest lacks its flights.
+        ModelError: The run or checkpoint is missing or damaged; bad device/threads.
+    """
+    from avlogs.models import (
+        default_cache_dir,
+        load_flight_refs,
+        load_frame_set,
+        load_trained,
+        make_segmenter,
+        resolve_device,
+        set_torch_threads,
+    )
+
+    set_torch_threads(threads)
+    dev = resolve_device(device)
+    if isinstance(batch_size, bool) or not isinstance(batch_size, int) or batch_size < 1:
+        raise EvalError(f"--batch-size must be an integer >= 1, got {batch_size!r}.")
+    trained = load_trained(run_dir, checkpoint)
+    run = trained.run_dir
+    data = trained.config["data"]
+    ids = set(data["flights"].get(split, []))
+    if not ids:
+        raise EvalError(
+            f"Run {run} has no {split} flights (its splits: "
+            f"{ {k: len(v) for k, v in data['flights'].items()} }); pass another --split."
+        )
+    refs, _, _ = load_flight_refs(
+        manifest or data["manifest"], root or data["root"], tuple(data["kinds"])
+    )
+    missing = sorted(ids - {r.flight_id for r in refs})
+    if missing:
+        raise EvalError(
+            f"The manifest lacks {split} flights {missing[:5]} the run recorded; pass the "
+            "run's --manifest."
+        )
+    ckpt = trained.checkpoint
+    frames = load_frame_set(
+        refs,
+        ckpt.model_config,
+        cache_dir=cache_dir or data.get("cache_dir") or str(default_cache_dir()),
+        segment=make_segmenter(trained.segmentation),
+        segmentation=trained.segmentation,
+        workers=workers,
+        progress=progress,
+    )
+    subset = frames.subset([r for r in refs if r.flight_id in ids])
+    result = evaluate_offline(trained.model, subset, split=split, batch_size=batch_size, device=dev)
+    tags = [t for t in (split, ckpt.path.stem) if t not in ("test", "best")]
+    folder = Path(out) if out is not None else run / "-".join(["eval_offline", *tags])
+    extra = {"checkpoint": str(ckpt.path), "epoch": ckpt.meta.get("epoch")}
+    save_offline(result, folder, title=f"{run.name} {split}", extra=extra)
+    return result, {**result.summary(), **extra}, folder

@@ -1,17 +1,19 @@
-"""Models: the paper's CNN, its configuration, preprocessing and fast inference.
+"""Models: the paper's CNN, its configuration, preprocessing, inference and training.
 
 :class:`CnnConfig` fixes the network's shape (input size, colour or grey, class names;
 presets for the paper and the authors' code), :func:`build_model` builds the plain
 :class:`PaperCnn` that returns logits (for training with cross-entropy),
 :func:`preprocess` turns uint8 BGR frames into its input (shared by training and
 inference), and :class:`FastClassifier` runs it several times faster with identical
-results (pooling before tanh, channels_last, cache-sized chunks). This layer does not
-import :mod:`avlogs.perception`; a :class:`FastClassifier` is passed to
-:func:`avlogs.perception.perceive` as its classifier. Training: :func:`load_frame_set`
-decodes flights (:class:`FlightRef`) once into a cached :class:`FrameSet`, :func:`train`
-runs the seeded, resumable loop (:class:`TrainConfig`, :class:`AugmentConfig`,
-:data:`TRAIN_PRESETS`) and keeps safetensors checkpoints (:func:`save_checkpoint`,
-:func:`load_checkpoint`, :func:`load_model`) that load without unpickling.
+results (pooling before tanh, channels_last, cache-sized chunks); :func:`predict_logits`
+batches the plain module. Training: :func:`prepare_training` resolves a run from a
+manifest and :class:`TrainOptions` (over a preset of :data:`TRAIN_PRESETS`) into a
+:class:`TrainingPlan` with its frames loaded once into a cached :class:`FrameSet`;
+:func:`run_training` runs the seeded, resumable loop :func:`train` (:class:`TrainConfig`,
+:class:`AugmentConfig`) with the same determinism as ``avlogs train``, keeping a run
+folder with safetensors checkpoints that load without unpickling
+(:func:`load_checkpoint`, :func:`load_trained`). The segmentation of training frames
+comes from :mod:`avlogs.perception`, the one layer below this one besides io.
 """
 
 from __future__ import annotations
@@ -27,21 +29,34 @@ from avlogs.models.dataset import (
     load_flight_refs,
     load_frame_set,
 )
-from avlogs.models.inference import FastClassifier
+from avlogs.models.inference import FastClassifier, evaluate_frames, predict_logits
 from avlogs.models.network import PaperCnn, build_model, check_input, predict_proba
-from avlogs.models.preprocess import preprocess, to_batch_array
-from avlogs.models.train import (
-    TRAIN_PRESETS,
-    AugmentConfig,
-    TrainConfig,
-    TrainResult,
-    evaluate_frames,
+from avlogs.models.preprocess import preprocess, to_batch_array, to_input
+from avlogs.models.run_folder import (
+    METRIC_COLUMNS,
+    TrainedRun,
     load_run_config,
-    predict_logits,
-    train,
+    load_trained,
+    resolve_checkpoint,
 )
+from avlogs.models.setup import (
+    SEGMENTATIONS,
+    TrainingPlan,
+    TrainOptions,
+    make_segmenter,
+    prepare_training,
+    resolve_device,
+    run_training,
+    set_torch_threads,
+    train_from_manifest,
+    training_summary,
+)
+from avlogs.models.train import TrainResult, train
+from avlogs.models.train_config import TRAIN_PRESETS, AugmentConfig, TrainConfig
 
 __all__ = [
+    "METRIC_COLUMNS",
+    "SEGMENTATIONS",
     "TRAIN_PRESETS",
     "AugmentConfig",
     "Checkpoint",
@@ -51,7 +66,10 @@ __all__ = [
     "FrameSet",
     "PaperCnn",
     "TrainConfig",
+    "TrainOptions",
     "TrainResult",
+    "TrainedRun",
+    "TrainingPlan",
     "build_model",
     "check_input",
     "choose_decode_scale",
@@ -63,10 +81,20 @@ __all__ = [
     "load_frame_set",
     "load_model",
     "load_run_config",
+    "load_trained",
+    "make_segmenter",
     "predict_logits",
     "predict_proba",
+    "prepare_training",
     "preprocess",
+    "resolve_checkpoint",
+    "resolve_device",
+    "run_training",
     "save_checkpoint",
+    "set_torch_threads",
     "to_batch_array",
+    "to_input",
     "train",
+    "train_from_manifest",
+    "training_summary",
 ]

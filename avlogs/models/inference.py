@@ -14,6 +14,8 @@ What makes it fast (measured in ``benchmarks/perception.py``):
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 import torch
 import torch.nn.functional as F
@@ -21,10 +23,11 @@ from numpy.typing import NDArray
 
 from avlogs.errors import ModelError
 from avlogs.models.config import CnnConfig
+from avlogs.models.dataset import FrameSet
 from avlogs.models.network import PaperCnn, check_input
-from avlogs.models.preprocess import preprocess
+from avlogs.models.preprocess import preprocess, to_input
 
-__all__ = ["FastClassifier"]
+__all__ = ["FastClassifier", "evaluate_frames", "predict_logits"]
 
 
 class FastClassifier:
@@ -178,3 +181,66 @@ class FastClassifier:
         x = preprocess(images, self._config, resize=self._resize, channels_last=True)
         with torch.inference_mode():
             return torch.softmax(self.logits(x), dim=1).numpy()
+
+
+def predict_logits(
+    model: torch.nn.Module,
+    images: NDArray[np.uint8],
+    *,
+    batch_size: int = 64,
+    device: str | torch.device = "cpu",
+    channels_last: bool = True,
+) -> NDArray[np.float32]:
+    """Compute logits for frames at the input size, in eval mode, without gradients.
+
+    Args:
+        model: A :class:`PaperCnn` (its mode is restored afterwards).
+        images: uint8 (N, H, W, C) at the model's input size (e.g. ``FrameSet.images``).
+        batch_size: Images per forward pass.
+        device: Where to run.
+        channels_last: Feed NHWC tensors.
+
+    Returns:
+        float32 logits (N, num_classes).
+
+    Raises:
+        ModelError: If the frames do not have the model's input shape.
+    """
+    if batch_size < 1:
+        raise ModelError(f"batch_size must be >= 1, got {batch_size!r}.")
+    n_out = model.config.num_classes if isinstance(model, PaperCnn) else 0
+    was = model.training
+    model.eval()
+    out: list[NDArray[np.float32]] = []
+    try:
+        with torch.inference_mode():
+            for i in range(0, len(images), batch_size):
+                x = to_input(images[i : i + batch_size], channels_last).to(device)
+                out.append(model(x).float().cpu().numpy())
+    finally:
+        model.train(was)
+    if not out:
+        return np.zeros((0, n_out), np.float32)
+    return np.concatenate(out)
+
+
+def evaluate_frames(
+    model: torch.nn.Module,
+    frames: FrameSet,
+    *,
+    batch_size: int = 64,
+    device: str | torch.device = "cpu",
+    channels_last: bool = True,
+) -> tuple[float, float]:
+    """Return (mean cross-entropy, accuracy) of ``model`` on ``frames``; NaNs if empty."""
+    if len(frames) == 0:
+        return (math.nan, math.nan)
+    logits = torch.from_numpy(
+        predict_logits(
+            model, frames.images, batch_size=batch_size, device=device, channels_last=channels_last
+        )
+    )
+    labels = torch.from_numpy(np.asarray(frames.labels))
+    loss = float(F.cross_entropy(logits, labels).item())
+    acc = float((logits.argmax(1) == labels).float().mean().item())
+    return loss, acc

@@ -10,7 +10,7 @@ from numpy.typing import NDArray
 from avlogs.errors import ModelError
 from avlogs.models.config import CnnConfig
 
-__all__ = ["preprocess", "to_batch_array"]
+__all__ = ["preprocess", "to_batch_array", "to_input"]
 
 
 def _describe(value: object) -> str:
@@ -112,3 +112,25 @@ def preprocess(
     if channels_last:
         return x.contiguous(memory_format=torch.channels_last)
     return x.contiguous()
+
+
+def to_input(images: NDArray[np.uint8], channels_last: bool = False) -> torch.Tensor:
+    """Turn uint8 NHWC frames already at the input size into float NCHW in [0, 1].
+
+    Equal to :func:`~avlogs.models.preprocess.preprocess` with ``resize=False`` (the
+    frames of a :class:`FrameSet` are already resized and grey-converted).
+
+    Args:
+        images: uint8 (N, H, W, C).
+        channels_last: Return ``torch.channels_last`` memory format.
+
+    Returns:
+        float32 (N, C, H, W).
+    """
+    arr = np.ascontiguousarray(images)
+    if not arr.flags.writeable:
+        arr = arr.copy()
+    x = torch.from_numpy(arr).to(torch.float32).div_(255.0).permute(0, 3, 1, 2)
+    return x.contiguous(
+        memory_format=torch.channels_last if channels_last else torch.contiguous_format
+    )

@@ -31,6 +31,7 @@ from numpy.typing import NDArray
 
 from avlogs.errors import PerceptionError
 from avlogs.perception._image import check_bgr, check_mask
+from avlogs.types import SEGMENTATION_METHODS
 
 __all__ = [
     "ComponentRule",
@@ -43,7 +44,7 @@ __all__ = [
 
 #: Background-removal algorithms.
 SegmentationMethod = Literal["none", "border", "hsv", "grabcut"]
-_METHODS = ("none", "border", "hsv", "grabcut")
+_METHODS = SEGMENTATION_METHODS
 #: Morphology kernel side per method when ``kernel_px`` is None (the border mask is already
 #: smoothed, and a 5-px opening erases a pen 3-4 px wide at 214x120).
 _DEFAULT_KERNEL_PX = {"none": 0, "border": 3, "hsv": 5, "grabcut": 5}

@@ -11,24 +11,15 @@ on raw frames, the default ("border") background removal.
 from __future__ import annotations
 
 import os
-from pathlib import Path
 
-from avlogs.errors import ReplayError
 from avlogs.io.manifest import file_sha256
-from avlogs.models import FastClassifier, choose_decode_scale, load_checkpoint, load_run_config
+from avlogs.models import FastClassifier, choose_decode_scale, load_trained
 from avlogs.models.checkpoint import checkpoint_paths
 from avlogs.perception import PerceptionConfig, SegmentationConfig
 from avlogs.replay.views import ViewPerceiver
 from avlogs.types import BEBOP2_CAMERA, CameraModel
 
-__all__ = ["perceiver_from_run", "resolve_checkpoint"]
-
-
-def resolve_checkpoint(run_dir: Path, checkpoint: str) -> Path:
-    """``best``/``last`` inside the run, or a checkpoint path."""
-    if checkpoint in ("best", "last"):
-        return run_dir / "checkpoints" / checkpoint
-    return Path(checkpoint)
+__all__ = ["perceiver_from_run"]
 
 
 def perceiver_from_run(
@@ -41,25 +32,21 @@ def perceiver_from_run(
     """Build the perceiver of a trained run (see the module docstring).
 
     Raises:
-        ModelError: The run or its checkpoint is missing or damaged.
-        ReplayError: The run's segmentation is unknown.
+        ModelError: The run or its checkpoint is missing or damaged, or its segmentation
+            unknown.
     """
-    run = Path(run_dir)
-    cfg = load_run_config(run)
-    ckpt = load_checkpoint(resolve_checkpoint(run, checkpoint))
-    seg = str(cfg["data"].get("segmentation", "none"))
-    if seg not in ("none", "border", "hsv", "grabcut"):
-        raise ReplayError(f"Run {run} was trained with unknown segmentation {seg!r}.")
+    trained = load_trained(run_dir, checkpoint)
+    seg = trained.segmentation
     perception = PerceptionConfig(
         segmentation=SegmentationConfig(method="border" if seg == "none" else seg),  # type: ignore[arg-type]
         saliency_input="segmented",
         classifier_input="raw" if seg == "none" else "segmented",
     )
-    mc = ckpt.model_config
+    mc = trained.checkpoint.model_config
     scale = choose_decode_scale((camera.height_px, camera.width_px), (mc.height_px, mc.width_px))
-    weights, _, _ = checkpoint_paths(ckpt.path.with_suffix(""))
+    weights, _, _ = checkpoint_paths(trained.checkpoint.path.with_suffix(""))
     return ViewPerceiver(
-        FastClassifier(ckpt.build_model()),
+        FastClassifier(trained.model),
         perception,
         model_key=file_sha256(weights),
         decode_scale=scale,

@@ -7,13 +7,10 @@ one row per episode (columns in :data:`RESULT_COLUMNS`).
 
 from __future__ import annotations
 
-import json
 import os
 import zlib
 from collections.abc import Callable, Sequence
-from concurrent.futures import ProcessPoolExecutor
 from dataclasses import asdict, dataclass, field
-from multiprocessing import get_context
 from pathlib import Path
 from typing import Any, Final, Literal
 
@@ -22,9 +19,10 @@ import pandas as pd
 
 from avlogs._version import __version__
 from avlogs.errors import ReplayError
-from avlogs.io import Flight, FlightWriter, open_flight
-from avlogs.io import messages as m
-from avlogs.io import schema as s
+from avlogs.executor import Executor, make_executor
+from avlogs.io import Flight, open_flight
+from avlogs.io.episode import STEP_NS, EpisodeDecision, EpisodeLog, EpisodeStep, write_episode
+from avlogs.models.setup import single_thread
 from avlogs.replay.controllers import (
     ActiveConfig,
     ActiveController,
@@ -131,16 +129,11 @@ def episode_seed(seed: int, flight_id: str) -> list[int]:
     return [seed, zlib.crc32(flight_id.encode())]
 
 
-def cell_px(index: ViewIndex, fx_px: float) -> float:
-    """Image shift between neighbouring cells: fx * spacing / standoff, in pixels."""
-    return fx_px * index.grid.spacing_m / index.grid.standoff_m
-
-
 def start_cells(
     index: ViewIndex, config: ReplayConfig, fx_px: float, rng: np.random.Generator
 ) -> list[Cell]:
     """Draw ``episodes_per_grid`` start cells (with replacement when there are fewer)."""
-    px = cell_px(index, fx_px)
+    px = index.grid.cell_shift_px(fx_px)
     lim = config.start_max_px
     cand = [
         c for c in index.cells if lim is None or (abs(c[0]) * px <= lim and abs(c[1]) * px <= lim)
@@ -203,7 +196,7 @@ def replay_grid(
     if camera is None:
         raise ReplayError(f"{flight.path} has no camera model in its metadata.")
     centre = (camera.cx_px, camera.cy_px)
-    px = cell_px(index, camera.fx_px)
+    px = index.grid.cell_shift_px(camera.fx_px)
     views: ViewSource
     table: PerceptionTable | None = None
     if config.cache:
@@ -266,17 +259,17 @@ def replay_grid(
 
 def _prepare_one(args: tuple[str, ViewPerceiver, float, str | None]) -> str:
     path, perceiver, tolerance, cache_dir = args
-    try:
-        import torch
-
-        torch.set_num_threads(1)
-    except ImportError:  # pragma: no cover - torch is a dependency
-        pass
     flight = open_flight(path)
     index = load_or_build_view_index(flight, tolerance=tolerance)
     folder = Path(cache_dir) if cache_dir else flight.path.parent / ".avlogs-cache"
     load_or_build_table(flight, index, perceiver, folder)
     return index.flight_id
+
+
+def _executor(workers: int | Executor) -> Executor:
+    if isinstance(workers, int):
+        return make_executor("local", workers, initializer=single_thread)
+    return workers
 
 
 def prepare_caches(
@@ -285,36 +278,26 @@ def prepare_caches(
     *,
     tolerance: float = 0.3,
     cache_dir: Path | None = None,
-    workers: int = 1,
+    workers: int | Executor = 1,
     progress: Callable[[str], None] | None = None,
 ) -> None:
-    """Build the view index and perception cache of every grid, ``workers`` at a time.
+    """Build the view index and perception cache of every grid, one task per grid.
 
     Replays afterwards are look-ups; run this once before many replays of the same grids.
+
+    Args:
+        workers: Processes (a local pool) or an :class:`~avlogs.executor.Executor`.
     """
-    if workers < 1:
-        raise ReplayError(f"workers must be >= 1, got {workers}.")
     jobs = [(str(p), perceiver, tolerance, str(cache_dir) if cache_dir else None) for p in flights]
-    if workers == 1:
-        for job in jobs:
-            name = _prepare_one(job)
-            if progress:
-                progress(name)
-        return
-    with ProcessPoolExecutor(workers, mp_context=get_context("spawn")) as pool:
-        for name in pool.map(_prepare_one, jobs):
-            if progress:
-                progress(name)
+    _executor(workers).map(
+        _prepare_one,
+        jobs,
+        on_result=None if progress is None else (lambda _i, name: progress(name)),
+    )
 
 
 def _replay_one(args: tuple[str, ViewPerceiver, ReplayConfig, str | None]) -> GridReplay:
     path, perceiver, config, cache_dir = args
-    try:
-        import torch
-
-        torch.set_num_threads(1)  # one process per core: OpenMP threads would contend
-    except ImportError:  # pragma: no cover - torch is a dependency
-        pass
     return replay_grid(open_flight(path), perceiver, config, Path(cache_dir) if cache_dir else None)
 
 
@@ -324,10 +307,14 @@ def replay(
     config: ReplayConfig,
     *,
     cache_dir: Path | None = None,
-    workers: int = 1,
+    workers: int | Executor = 1,
     progress: Callable[[str], None] | None = None,
 ) -> tuple[pd.DataFrame, list[GridReplay]]:
-    """Replay every grid; return the results table (rows sorted by flight, episode).
+    """Replay every grid, one task per grid; return the results table (rows sorted by
+    flight, episode) and the grids' episodes in flight order.
+
+    Args:
+        workers: Processes (a local pool) or an :class:`~avlogs.executor.Executor`.
 
     Raises:
         ReplayError: No flights, a flight that is not a grid scan, mismatched classes.
@@ -336,8 +323,7 @@ def replay(
         raise ReplayError(
             "No grid-scan flights to replay; pass some or a manifest with grid scans."
         )
-    if workers < 1:
-        raise ReplayError(f"workers must be >= 1, got {workers}.")
+    executor = _executor(workers)
     # Check every flight up front, so a bad one fails before any work.
     for p in flights:
         f = open_flight(p)
@@ -350,18 +336,11 @@ def replay(
                 f" classes are {list(perceiver.class_names)}."
             )
     jobs = [(str(p), perceiver, config, str(cache_dir) if cache_dir else None) for p in flights]
-    results: list[GridReplay] = []
-    if workers == 1:
-        for job in jobs:
-            results.append(_replay_one(job))
-            if progress:
-                progress(results[-1].flight_id)
-    else:
-        with ProcessPoolExecutor(workers, mp_context=get_context("spawn")) as pool:
-            for res in pool.map(_replay_one, jobs):
-                results.append(res)
-                if progress:
-                    progress(res.flight_id)
+    results = executor.map(
+        _replay_one,
+        jobs,
+        on_result=None if progress is None else (lambda _i, g: progress(g.flight_id)),
+    )
     rows = [r for g in results for r in g.rows]
     table = pd.DataFrame(rows, columns=list(RESULT_COLUMNS))
     table = table.sort_values(["flight", "episode"], kind="stable").reset_index(drop=True)
@@ -377,10 +356,16 @@ def save_episode(
     config: ReplayConfig,
     episode_number: int,
 ) -> Path:
-    """Write an episode as a flight log (kind ``episode``): the views it saw, the poses
-    of their cells, requested and executed steps, probabilities, regions, decision."""
-    assert flight.meta is not None
+    """Write an episode as a flight log (kind ``episode``, :mod:`avlogs.io.episode`): the
+    views it saw, the poses of their cells, requested and executed steps, probabilities,
+    regions, decision.
+
+    Raises:
+        ReplayError: The flight is not an avlogs grid scan (no metadata).
+    """
     src = flight.meta
+    if src is None:
+        raise ReplayError(f"{flight.path} has no avlogs metadata; cannot save its episodes.")
     meta = FlightMeta(
         flight_id=f"{src.flight_id}-{config.mode}-{episode_number:04d}",
         label=src.label,
@@ -393,45 +378,42 @@ def save_episode(
         generator="avlogs replay",
         generator_version=__version__,
         seed=config.seed,
-        extra={
-            "source_flight": src.flight_id,
-            "mode": config.mode,
-            "end_reason": episode.end_reason,
-            "replay_config": json.dumps(config.to_dict(), sort_keys=True),
-        },
     )
     t0 = flight.summary.start_ns
-    names = tuple(class_names)
-    with FlightWriter(path, meta) as w:
-        for k, step in enumerate(episode.steps):
-            t = t0 + k * 1_000_000_000  # one second per step on the episode's clock
-            frame = flight.frame_at(step.log_time_ns, decode=False)
-            w.add_frame(t, frame.data)
-            pos = index.grid.cell_position_m(*step.cell)
-            orient = frame.pose.orientation_xyzw if frame.pose else (0.0, 0.0, 0.0, 1.0)
-            w.add_pose(t, Pose(pos, orient))
-            w.add_message(
-                s.TOPIC_PROBABILITIES,
-                s.TYPE_FLOAT32_MULTI_ARRAY,
-                m.build_probabilities(step.probabilities, names),
-                t,
+    steps: list[EpisodeStep] = []
+    frames: list[bytes] = []
+    for k, step in enumerate(episode.steps):
+        frame = flight.frame_at(step.log_time_ns, decode=False)
+        frames.append(frame.data)
+        orient = frame.pose.orientation_xyzw if frame.pose else (0.0, 0.0, 0.0, 1.0)
+        req = step.requested
+        steps.append(
+            EpisodeStep(
+                index=k,
+                log_time_ns=t0 + k * STEP_NS,
+                cell=step.cell,
+                pose=Pose(index.grid.cell_position_m(*step.cell), orient),
+                probabilities=tuple(float(v) for v in step.probabilities),
+                region_px=step.region_px,
+                requested_steps=None if req is None else (req.steps_x, req.steps_y),
+                executed_cells=None if req is None else (step.executed_cells or (0, 0)),
             )
-            if step.region_px is not None:
-                msg = m.build_point_stamped(t, (*step.region_px, 0.0))
-                w.add_message(s.TOPIC_SALIENT_REGION, s.TYPE_POINT_STAMPED, msg, t)
-            if step.requested is not None:
-                w.add_step(t, step.requested.steps_x, step.requested.steps_y)
-                ex = step.executed_cells or (0, 0)
-                exec_msg = m.build_vector3_stamped(t, (float(ex[0]), float(ex[1]), 0.0))
-                w.add_message(s.TOPIC_STEP_EXEC, s.TYPE_VECTOR3_STAMPED, exec_msg, t)
-        decision = {
-            "decided": episode.decided,
-            "predicted": names[episode.predicted],
-            "probability": episode.final_probability,
-            "end_reason": episode.end_reason,
-            "threshold": config.episode.threshold,
-            "moves": episode.moves,
-        }
-        t_end = t0 + max(0, len(episode.steps) - 1) * 1_000_000_000
-        w.add_message(s.TOPIC_DECISION, s.TYPE_STRING, m.build_string(json.dumps(decision)), t_end)
-    return path
+        )
+    names = tuple(class_names)
+    log = EpisodeLog(
+        meta=meta,
+        source_flight=src.flight_id,
+        mode=config.mode,
+        class_names=names,
+        steps=tuple(steps),
+        decision=EpisodeDecision(
+            decided=episode.decided,
+            predicted=names[episode.predicted],
+            probability=episode.final_probability,
+            end_reason=episode.end_reason,
+            threshold=config.episode.threshold,
+            moves=episode.moves,
+        ),
+        replay_config=config.to_dict(),
+    )
+    return write_episode(path, log, frames)

@@ -9,9 +9,16 @@ import pytest
 import torch
 
 from avlogs.errors import ModelError
-from avlogs.models import CnnConfig, build_model, load_checkpoint, load_model, save_checkpoint
+from avlogs.models import (
+    CnnConfig,
+    TrainConfig,
+    build_model,
+    load_checkpoint,
+    load_model,
+    save_checkpoint,
+)
 from avlogs.models.checkpoint import checkpoint_paths, optimizer_state_from_tensors
-from avlogs.models.train import TrainConfig, make_optimizer
+from avlogs.models.train import make_optimizer
 
 CFG = CnnConfig(height_px=30, width_px=40)
 

@@ -13,9 +13,19 @@ import torch
 from safetensors.torch import load_file
 
 from avlogs.errors import ModelError
-from avlogs.models import AugmentConfig, CnnConfig, FlightRef, FrameSet, TrainConfig, train
+from avlogs.models import (
+    METRIC_COLUMNS,
+    AugmentConfig,
+    CnnConfig,
+    FlightRef,
+    FrameSet,
+    TrainConfig,
+    to_input,
+    train,
+)
+from avlogs.models.augment import augment_batch
 from avlogs.models.preprocess import preprocess
-from avlogs.models.train import METRIC_COLUMNS, augment_batch, epoch_seed, to_input
+from avlogs.models.train import epoch_seed
 
 CFG = CnnConfig(height_px=30, width_px=40, class_names=("pen", "mug"))
 TC = TrainConfig(epochs=3, batch_size=4)
