@@ -15,7 +15,8 @@ Tables have the columns of :data:`avlogs.replay.run.RESULT_COLUMNS`: ``flight``,
 from __future__ import annotations
 
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, fields
+from typing import Final
 
 import numpy as np
 import pandas as pd
@@ -26,15 +27,48 @@ from avlogs.eval.metrics import accuracy, confusion_matrix
 
 __all__ = [
     "REQUIRED_COLUMNS",
+    "SUMMARY_COLUMNS",
+    "SWEEP_COLUMNS",
     "ModeSummary",
     "cluster_bootstrap",
     "paired_difference",
     "results_confusion",
     "summarise",
+    "summary_row",
     "threshold_sweep",
+    "unknown_classes",
 ]
 
-REQUIRED_COLUMNS = ("flight", "label", "predicted", "correct", "decided", "moves")
+REQUIRED_COLUMNS: Final = ("flight", "label", "predicted", "correct", "decided", "moves")
+
+#: Keys of :func:`summary_row`: a :class:`ModeSummary` flat, its interval as ``ci_low``
+#: and ``ci_high`` (fractions), without the end-reason counts.
+SUMMARY_COLUMNS: Final = (
+    "mode",
+    "episodes",
+    "flights",
+    "accuracy",
+    "ci_low",
+    "ci_high",
+    "decided_share",
+    "accuracy_decided",
+    "mean_moves",
+    "mean_moves_decided",
+    "mean_path_px",
+    "fidelity",
+)
+
+#: Columns of the table :func:`threshold_sweep` returns, one row per threshold.
+SWEEP_COLUMNS: Final = (
+    "threshold",
+    "accuracy",
+    "ci_low",
+    "ci_high",
+    "decided_share",
+    "mean_moves",
+    "mean_path_px",
+    "episodes",
+)
 
 
 def _check_table(table: pd.DataFrame, name: str = "results") -> pd.DataFrame:
@@ -51,6 +85,15 @@ def _check_table(table: pd.DataFrame, name: str = "results") -> pd.DataFrame:
     return table
 
 
+def unknown_classes(table: pd.DataFrame, class_names: Sequence[str]) -> list[str]:
+    """Return the labels and predictions in ``table`` that ``class_names`` lacks, sorted.
+
+    Raises:
+        KeyError: ``table`` has no ``label`` or no ``predicted`` column.
+    """
+    return sorted((set(table["label"]) | set(table["predicted"])) - set(class_names))
+
+
 def results_confusion(table: pd.DataFrame, class_names: Sequence[str]) -> NDArray[np.int64]:
     """Confusion matrix of a results table (rows true ``label``, columns ``predicted``).
 
@@ -59,7 +102,7 @@ def results_confusion(table: pd.DataFrame, class_names: Sequence[str]) -> NDArra
     """
     t = _check_table(table)
     index = {c: i for i, c in enumerate(class_names)}
-    unknown = sorted((set(t["label"]) | set(t["predicted"])) - set(index))
+    unknown = unknown_classes(t, class_names)
     if unknown:
         raise EvalError(
             f"Results name classes {unknown} that are not in the class list"
@@ -157,6 +200,17 @@ def summarise(
     )
 
 
+def summary_row(summary: ModeSummary) -> dict[str, str | int | float]:
+    """Flatten ``summary`` into one table row, keyed by :data:`SUMMARY_COLUMNS` in order."""
+    flat: dict[str, str | int | float] = {
+        f.name: getattr(summary, f.name)
+        for f in fields(summary)
+        if f.name not in ("accuracy_ci", "end_reasons")
+    }
+    flat["ci_low"], flat["ci_high"] = summary.accuracy_ci
+    return {c: flat[c] for c in SUMMARY_COLUMNS}
+
+
 def paired_difference(
     a: pd.DataFrame, b: pd.DataFrame, *, n_boot: int = 2000, seed: int = 0, level: float = 0.95
 ) -> tuple[float, tuple[float, float]]:
@@ -189,22 +243,18 @@ def paired_difference(
 def threshold_sweep(
     tables: dict[float, pd.DataFrame], class_names: Sequence[str], *, n_boot: int = 500
 ) -> pd.DataFrame:
-    """The speed–accuracy trade-off: one row per threshold (accuracy, CI, moves)."""
+    """The speed–accuracy trade-off: one row per threshold (accuracy, CI, moves).
+
+    Returns:
+        A table with the columns :data:`SWEEP_COLUMNS`, rows sorted by threshold.
+
+    Raises:
+        EvalError: No tables, or a table :func:`summarise` rejects.
+    """
     if not tables:
         raise EvalError("No replays to sweep; pass --thresholds with at least one value.")
-    rows = []
-    for thr in sorted(tables):
-        s = summarise(tables[thr], class_names, n_boot=n_boot)
-        rows.append(
-            {
-                "threshold": thr,
-                "accuracy": s.accuracy,
-                "ci_low": s.accuracy_ci[0],
-                "ci_high": s.accuracy_ci[1],
-                "decided_share": s.decided_share,
-                "mean_moves": s.mean_moves,
-                "mean_path_px": s.mean_path_px,
-                "episodes": s.episodes,
-            }
-        )
-    return pd.DataFrame(rows)
+    rows = [
+        {"threshold": thr, **summary_row(summarise(tables[thr], class_names, n_boot=n_boot))}
+        for thr in sorted(tables)
+    ]
+    return pd.DataFrame(rows, columns=list(SWEEP_COLUMNS))

@@ -11,10 +11,13 @@ from sklearn.metrics import confusion_matrix as sk_confusion
 
 from avlogs.errors import EvalError
 from avlogs.eval.episodes import (
+    SUMMARY_COLUMNS,
+    SWEEP_COLUMNS,
     cluster_bootstrap,
     paired_difference,
     results_confusion,
     summarise,
+    summary_row,
     threshold_sweep,
 )
 
@@ -116,7 +119,18 @@ def test_sweep_rows_sorted():
     tables = {0.9: random_table(1), 0.5: random_table(2)}
     sw = threshold_sweep(tables, CLASSES, n_boot=50)
     assert sw["threshold"].tolist() == [0.5, 0.9]
-    assert set(sw.columns) >= {"accuracy", "ci_low", "ci_high", "mean_moves"}
+    assert list(sw.columns) == list(SWEEP_COLUMNS)
+    row = sw.iloc[0].to_dict()
+    flat = summary_row(summarise(tables[0.5], CLASSES, n_boot=50))
+    assert {c: row[c] for c in SWEEP_COLUMNS[1:]} == {c: flat[c] for c in SWEEP_COLUMNS[1:]}
+
+
+def test_summary_row_is_the_summary_flat():
+    s = summarise(random_table(5), CLASSES, n_boot=50)
+    row = summary_row(s)
+    assert list(row) == list(SUMMARY_COLUMNS)
+    assert (row["ci_low"], row["ci_high"]) == s.accuracy_ci
+    assert row["episodes"] == s.episodes and row["decided_share"] == s.decided_share
 
 
 def test_errors():

@@ -1,0 +1,153 @@
+"""Factory fixtures for the report: real replays of a simulated grid, and small tables."""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Sequence
+from dataclasses import replace
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from avlogs.io import open_flight
+from avlogs.models import CnnConfig, FastClassifier, build_model
+from avlogs.perception import PerceptionConfig
+from avlogs.replay.engine import EpisodeConfig
+from avlogs.replay.index import build_view_index
+from avlogs.replay.results import save_results
+from avlogs.replay.run import RESULT_COLUMNS, ReplayConfig, replay, save_episode
+from avlogs.replay.views import ViewPerceiver
+from tests.conftest import render_grid_and_free
+
+#: The replays' main threshold (the report's accuracy table) and the active sweep's other.
+MAIN_THRESHOLD = 0.9
+SWEEP_THRESHOLD = 0.3
+
+
+def write_run(run: Path, class_names: Sequence[str]) -> Path:
+    """Write a run folder's ``metrics.csv`` and offline ``predictions.csv`` (as
+    ``avlogs train`` and ``avlogs eval`` name their columns) for two free flights."""
+    (run / "eval_offline").mkdir(parents=True)
+    pd.DataFrame(
+        {
+            "epoch": [1, 2],
+            "train_loss": [0.7, 0.6],
+            "train_accuracy": [0.5, 0.75],
+            "val_loss": [0.72, 0.66],
+            "val_accuracy": [0.5, 0.5],
+        }
+    ).to_csv(run / "metrics.csv", index=False)
+    a, b = class_names[0], class_names[-1]
+    pd.DataFrame(
+        {
+            "flight_id": ["f0", "f0", "f0", "f1", "f1", "f1"],
+            "true": [a, a, a, b, b, b],
+            "predicted": [a, b, a, b, b, a],
+            "p_max": [0.9, 0.6, 0.8, 0.7, 0.9, 0.55],
+        }
+    ).to_csv(run / "eval_offline" / "predictions.csv", index=False)
+    return run
+
+
+@pytest.fixture(scope="session")
+def replayed(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    """A results folder of real replays of a simulated mug grid by a random CNN.
+
+    Passive, random and oracle at the main threshold, active at it and at a second one
+    (a sweep), two saved active episodes; its run folder has an offline evaluation and
+    training curves.
+    """
+    root = tmp_path_factory.mktemp("report")
+    grid = render_grid_and_free(root)["mug-grid"]
+    perceiver = ViewPerceiver(
+        FastClassifier(build_model(CnnConfig(), seed=0)), PerceptionConfig(), "random-seed-0"
+    )
+    base = ReplayConfig(episode=EpisodeConfig(threshold=MAIN_THRESHOLD, budget=6))
+    base = replace(base, episodes_per_grid=4)
+    runs = [(m, MAIN_THRESHOLD) for m in ("passive", "active", "random", "oracle")]
+    tables = []
+    folder = root / "replay"
+    for mode, thr in [*runs, ("active", SWEEP_THRESHOLD)]:
+        cfg = replace(base, mode=mode, episode=replace(base.episode, threshold=thr))
+        table, grids = replay([grid], perceiver, cfg, cache_dir=root / "cache")
+        tables.append(table)
+        if mode == "active" and thr == MAIN_THRESHOLD:
+            flight = open_flight(grid)
+            index = build_view_index(flight)
+            for n, ep in enumerate(grids[0].episodes[:2]):
+                path = folder / "episodes" / f"{flight.meta.flight_id}-active-{n:04d}.mcap"
+                path.parent.mkdir(parents=True, exist_ok=True)
+                save_episode(path, flight, index, ep, perceiver.class_names, cfg, n)
+    config = {
+        "class_names": list(perceiver.class_names),
+        "thresholds": [MAIN_THRESHOLD],
+        "sweep": [SWEEP_THRESHOLD],
+        "run": str(write_run(root / "run", perceiver.class_names)),
+        "checkpoint": "random-seed-0",
+        "flights": [str(grid)],
+    }
+    save_results(folder, pd.concat(tables, ignore_index=True), config)
+    return folder
+
+
+@pytest.fixture
+def make_results(tmp_path: Path) -> Callable[..., Path]:
+    """Return a factory writing a results folder from a table built here (no replay).
+
+    Every row has all of :data:`RESULT_COLUMNS`; ``correct`` is drawn per episode.
+    """
+
+    def factory(
+        modes: Sequence[str] = ("passive", "active"),
+        class_names: Sequence[str] = ("pen", "mug"),
+        flights: int = 2,
+        episodes: int = 5,
+        seed: int = 0,
+        run: Path | None = None,
+    ) -> Path:
+        rng = np.random.default_rng(seed)
+        rows = []
+        for f in range(flights):
+            label = class_names[f % len(class_names)]
+            wrong = class_names[(f + 1) % len(class_names)]
+            for mode in modes:
+                for e in range(episodes):
+                    correct = bool(rng.random() < 0.6)
+                    moves = 0 if mode == "passive" else int(rng.integers(0, 4))
+                    rows.append(
+                        {
+                            "flight": f"grid-{f:02d}",
+                            "label": label,
+                            "instance": f"{label}-{f:02d}",
+                            "episode": e,
+                            "mode": mode,
+                            "threshold": MAIN_THRESHOLD,
+                            "start_ix": 0,
+                            "start_iy": 0,
+                            "end_ix": moves,
+                            "end_iy": 0,
+                            "decided": bool(rng.random() < 0.5),
+                            "predicted": label if correct else wrong,
+                            "correct": correct,
+                            "final_probability": float(rng.random()),
+                            "moves": moves,
+                            "path_px": 40.0 * moves,
+                            "clamps": 0,
+                            "on_recorded": True,
+                            "end_reason": "stop" if mode == "passive" else "threshold",
+                            "steps": moves + 1,
+                            "seed": seed,
+                        }
+                    )
+        table = pd.DataFrame(rows, columns=list(RESULT_COLUMNS))
+        config = {
+            "class_names": list(class_names),
+            "thresholds": [MAIN_THRESHOLD],
+            "run": str(run if run is not None else tmp_path / "no-run"),
+            "checkpoint": "best",
+            "flights": [f"grid-{f:02d}.mcap" for f in range(flights)],
+        }
+        return save_results(tmp_path / f"results-{seed}", table, config)
+
+    return factory
