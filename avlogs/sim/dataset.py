@@ -8,7 +8,6 @@ MuJoCo context; the bytes do not depend on the number of workers.
 
 from __future__ import annotations
 
-import multiprocessing as mp
 import sys
 import time
 from collections.abc import Callable
@@ -17,6 +16,7 @@ from pathlib import Path
 from typing import TextIO
 
 from avlogs.errors import ConfigError, SimError
+from avlogs.executor import make_executor
 from avlogs.io.manifest import (
     Manifest,
     ManifestEntry,
@@ -120,7 +120,7 @@ def generate_dataset(
     """
     from avlogs.sim.presets import spec_from_entry
 
-    if workers < 1:
+    if isinstance(workers, bool) or not isinstance(workers, int) or workers < 1:
         raise ConfigError(f"--workers must be >= 1, got {workers}.")
     t0 = time.perf_counter()
     base = Path(root)
@@ -153,30 +153,16 @@ def generate_dataset(
 
     generated: list[str] = []
     frames_of = {e.flight_id: e.frames for e in entries}
-    if workers == 1 or len(todo) <= 1:
-        from avlogs.sim.flights import generate_flight
 
-        for e, path in todo:
-            done = [0]
+    def done(_i: int, result: tuple[str, str]) -> None:
+        fid, sha = result
+        bar.advance(frames_of[fid], fid)
+        if on_progress is not None:
+            on_progress(frames_of[fid])
+        finished(fid, sha)
+        generated.append(fid)
 
-            def tick(n: int, done: list[int] = done, label: str = e.flight_id) -> None:
-                bar.advance(n - done[0], label)
-                if on_progress is not None:
-                    on_progress(n - done[0])
-                done[0] = n
-
-            sha = generate_flight(spec_from_entry(e), path, on_frame=tick)
-            finished(e.flight_id, sha)
-            generated.append(e.flight_id)
-    else:
-        ctx = mp.get_context("spawn")
-        with ctx.Pool(processes=min(workers, len(todo))) as pool:
-            for fid, sha in pool.imap_unordered(_render_one, todo):
-                bar.advance(frames_of[fid], fid)
-                if on_progress is not None:
-                    on_progress(frames_of[fid])
-                finished(fid, sha)
-                generated.append(fid)
+    make_executor("local", workers).map(_render_one, todo, on_result=done)
     bar.close()
     order = {e.flight_id: i for i, e in enumerate(entries)}
     generated.sort(key=order.__getitem__)

@@ -1,0 +1,244 @@
+"""A replay experiment: modes × thresholds over a run's grids, saved as a results folder.
+
+:func:`run_experiment` is what ``avlogs replay`` does: it loads the trained run's
+perceiver, builds every grid's perception cache once (one task per grid on the
+executor), replays each mode at each threshold (plus the active-only sweep), writes
+``results.parquet`` and ``config.json`` (everything needed to reproduce) and, when
+asked, saves some episodes as flight logs under ``OUT/episodes/``.
+"""
+
+from __future__ import annotations
+
+import os
+from collections.abc import Callable, Sequence
+from dataclasses import asdict, dataclass, field, replace
+from pathlib import Path
+from typing import Any
+
+import pandas as pd
+
+from avlogs._version import __version__
+from avlogs.errors import ConfigError
+from avlogs.executor import Executor
+from avlogs.io import load_manifest, manifest_root, open_flight, resolve_entry_path
+from avlogs.models import load_run_config, set_torch_threads
+from avlogs.replay.index import load_or_build_view_index
+from avlogs.replay.model import perceiver_from_run
+from avlogs.replay.results import save_results
+from avlogs.replay.run import (
+    MODES,
+    GridReplay,
+    Mode,
+    ReplayConfig,
+    prepare_caches,
+    replay,
+    save_episode,
+)
+from avlogs.types import FlightKind
+
+__all__ = ["Experiment", "ExperimentResult", "grid_flights", "run_experiment"]
+
+
+@dataclass(frozen=True, slots=True)
+class Experiment:
+    """What to replay.
+
+    Attributes:
+        modes: Controllers, in order (each of :data:`~avlogs.replay.run.MODES`, once).
+        thresholds: Decision thresholds every mode runs at.
+        sweep: Extra thresholds for the active mode only.
+        base: Everything else (budget, off-grid rule, seeds, episodes per grid, ...);
+            its mode and threshold are replaced per run.
+        save_episodes: Episodes per mode saved as flight logs (first threshold).
+    """
+
+    modes: tuple[Mode, ...] = ("passive", "active")
+    thresholds: tuple[float, ...] = (0.9,)
+    sweep: tuple[float, ...] = ()
+    base: ReplayConfig = field(default_factory=ReplayConfig)
+    save_episodes: int = 0
+
+    def __post_init__(self) -> None:
+        bad = [m for m in self.modes if m not in MODES]
+        if bad or not self.modes:
+            raise ConfigError(f"--mode: unknown {bad}; choose from {list(MODES)}.")
+        if len(set(self.modes)) != len(self.modes):
+            raise ConfigError(f"--mode names a mode twice: {list(self.modes)}.")
+        if not self.thresholds:
+            raise ConfigError("--threshold needs at least one value, e.g. 0.9.")
+        if self.save_episodes < 0:
+            raise ConfigError(f"--save-episodes must be >= 0, got {self.save_episodes}.")
+
+    def runs(self) -> list[ReplayConfig]:
+        """One config per (mode, threshold), then the active sweep."""
+        plan = [(m, t) for m in self.modes for t in self.thresholds]
+        if "active" in self.modes:
+            plan += [("active", t) for t in self.sweep if t not in self.thresholds]
+        b = self.base
+        return [replace(b, mode=m, episode=replace(b.episode, threshold=t)) for m, t in plan]
+
+
+@dataclass(frozen=True, slots=True, eq=False)
+class ExperimentResult:
+    """What :func:`run_experiment` wrote.
+
+    Attributes:
+        out: The results folder.
+        results: The results table (one row per episode).
+        config: ``config.json``'s content.
+        episodes: Saved episode logs.
+    """
+
+    out: Path
+    results: pd.DataFrame
+    config: dict[str, Any]
+    episodes: tuple[Path, ...] = ()
+
+
+def grid_flights(
+    manifest: str | os.PathLike[str], root: str | os.PathLike[str] | None, split: str
+) -> list[Path]:
+    """The grid-scan files of ``split`` in a manifest.
+
+    Raises:
+        ConfigError: The manifest has no grid scans in that split.
+    """
+    m = load_manifest(manifest)
+    data_root = manifest_root(Path(manifest), m, None if root is None else Path(root))
+    paths = [
+        resolve_entry_path(data_root, e)
+        for e in m.entries
+        if e.kind is FlightKind.GRID_SCAN and e.split.value == split
+    ]
+    if not paths:
+        raise ConfigError(
+            f"Manifest {manifest} has no {split} grid scans; pass --split or --flights."
+        )
+    return paths
+
+
+def run_experiment(
+    run_dir: str | os.PathLike[str],
+    experiment: Experiment,
+    out: str | os.PathLike[str],
+    *,
+    flights: Sequence[str | os.PathLike[str]] | None = None,
+    manifest: str | os.PathLike[str] | None = None,
+    root: str | os.PathLike[str] | None = None,
+    split: str = "test",
+    checkpoint: str = "best",
+    cache_dir: str | os.PathLike[str] | None = None,
+    workers: int | Executor = 1,
+    threads: int = 1,
+    progress: Callable[[str], None] | None = None,
+) -> ExperimentResult:
+    """Replay ``experiment`` with a trained run over grid scans; save the results folder.
+
+    Args:
+        run_dir: A run folder made by ``avlogs train``.
+        experiment: Modes, thresholds and settings.
+        out: Results folder.
+        flights: Grid-scan files; default: the ``split`` grids of ``manifest`` (default:
+            the run's manifest and root).
+        checkpoint: ``best``, ``last`` or a checkpoint path.
+        cache_dir: Perception cache (default ``OUT/cache``).
+        workers: Processes (a local pool) or an executor, for the cache build (cached
+            replays are look-ups and run here; uncached ones use it too).
+        threads: torch threads of this process.
+        progress: Called with one line per stage and grid.
+
+    Raises:
+        ConfigError, ModelError, ReplayError: Bad settings, run or flights.
+    """
+    set_torch_threads(threads)
+    say = progress or (lambda _text: None)
+    if flights:
+        paths = [Path(f) for f in flights]
+    else:
+        data = load_run_config(run_dir)["data"]
+        paths = grid_flights(
+            manifest or data["manifest"],
+            root if manifest else (root or data.get("root")),
+            split,
+        )
+    perceiver = perceiver_from_run(run_dir, checkpoint=checkpoint)
+    folder = Path(out)
+    cache = Path(cache_dir) if cache_dir else folder / "cache"
+    base = experiment.base
+    if base.cache:
+        prepare_caches(
+            paths,
+            perceiver,
+            tolerance=base.tolerance,
+            cache_dir=cache,
+            workers=workers,
+            progress=lambda f: say(f"cached {f}"),
+        )
+    tables: list[pd.DataFrame] = []
+    grids_by_mode: dict[Mode, list[GridReplay]] = {}
+    configs = experiment.runs()
+    for cfg in configs:
+        say(f"replay: {cfg.mode} at threshold {cfg.episode.threshold} on {len(paths)} grids")
+        table, grids = replay(
+            paths, perceiver, cfg, cache_dir=cache, workers=1 if base.cache else workers
+        )
+        tables.append(table)
+        grids_by_mode.setdefault(cfg.mode, list(grids))
+    results = pd.concat(tables, ignore_index=True)
+    config = {
+        "avlogs_version": __version__,
+        "run": str(run_dir),
+        "checkpoint": checkpoint,
+        "model_key": perceiver.model_key,
+        "perceiver_key": perceiver.key,
+        "perception": perceiver.config.to_dict(),
+        "decode_scale": perceiver.decode_scale,
+        "class_names": list(perceiver.class_names),
+        "flights": [str(f) for f in paths],
+        "modes": list(experiment.modes),
+        "thresholds": list(experiment.thresholds),
+        "sweep": [t for t in experiment.sweep if t not in experiment.thresholds],
+        "replay": [asdict(c) for c in configs],
+    }
+    save_results(folder, results, config)
+    saved: list[Path] = []
+    if experiment.save_episodes > 0:
+        saved = _save_episodes(
+            folder / "episodes",
+            paths,
+            grids_by_mode,
+            perceiver.class_names,
+            base,
+            experiment.save_episodes,
+        )
+    return ExperimentResult(folder, results, config, tuple(saved))
+
+
+def _save_episodes(
+    folder: Path,
+    flights: list[Path],
+    grids_by_mode: dict[Mode, list[GridReplay]],
+    class_names: tuple[str, ...],
+    base: ReplayConfig,
+    count: int,
+) -> list[Path]:
+    """Write ``count`` episodes per mode (first threshold), round-robin over the grids."""
+    folder.mkdir(parents=True, exist_ok=True)
+    paths: list[Path] = []
+    opened = [open_flight(f) for f in flights]
+    indexes = [load_or_build_view_index(f, tolerance=base.tolerance) for f in opened]
+    for mode, grids in grids_by_mode.items():
+        order = [
+            (k, i)
+            for k in range(max(len(g.episodes) for g in grids))
+            for i, g in enumerate(grids)
+            if k < len(g.episodes)
+        ]
+        cfg = replace(base, mode=mode)
+        for k, i in order[:count]:
+            g = grids[i]
+            path = folder / f"{g.flight_id}-{mode}-{k:04d}.mcap"
+            save_episode(path, opened[i], indexes[i], g.episodes[k], class_names, cfg, k)
+            paths.append(path)
+    return paths
+
