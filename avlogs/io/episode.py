@@ -19,7 +19,7 @@ import json
 import math
 import os
 from collections.abc import Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any, Final
 
@@ -184,12 +184,16 @@ class EpisodeLog:
 
     @property
     def cell_px(self) -> tuple[float, float] | None:
-        """Image shift of one lattice cell (x, y) in pixels, or None without a grid."""
+        """Image shift of one lattice cell (x, y) in pixels, or None without a grid.
+
+        Both axes use fx, as the replay engine's lattice rounding does today (a y move
+        really shifts the image by fy·Δy/Z; engine and viewer change together).
+        """
         grid = self.meta.grid
         if grid is None:
             return None
-        cam = self.meta.camera
-        return (grid.cell_shift_px(cam.fx_px), grid.cell_shift_px(cam.fy_px))
+        shift = grid.cell_shift_px(self.meta.camera.fx_px)
+        return (shift, shift)
 
 
 def episode_meta_extra(
@@ -233,7 +237,7 @@ def write_episode(
         **episode.meta.extra,
         **episode_meta_extra(episode.source_flight, episode.mode, end, episode.replay_config),
     }
-    meta = _with_extra(episode.meta, extra)
+    meta = replace(episode.meta, extra=extra)
     names = episode.class_names
     with FlightWriter(path, meta) as w:
         for step, data in zip(episode.steps, frames, strict=True):
@@ -257,12 +261,6 @@ def write_episode(
             msg = m.build_string(episode.decision.to_json())
             w.add_message(s.TOPIC_DECISION, s.TYPE_STRING, msg, t_end)
     return Path(path)
-
-
-def _with_extra(meta: FlightMeta, extra: dict[str, str]) -> FlightMeta:
-    from dataclasses import replace
-
-    return replace(meta, extra=extra)
 
 
 def read_episode(source: Flight | str | os.PathLike[str]) -> EpisodeLog:

@@ -27,6 +27,7 @@ from numpy.typing import NDArray
 from avlogs.errors import ReplayError
 from avlogs.io import Flight, decode_image
 from avlogs.io.atomic import atomic_path
+from avlogs.io.images import DECODE_SCALES
 from avlogs.perception import Classifier, PerceptionConfig, perceive
 from avlogs.replay.index import ViewIndex
 
@@ -79,8 +80,8 @@ class ViewPerceiver:
         decode_scale: int = 4,
         max_regions: int = 8,
     ) -> None:
-        if decode_scale not in (1, 2, 4, 8):
-            raise ReplayError(f"decode_scale must be 1, 2, 4 or 8, got {decode_scale}.")
+        if decode_scale not in DECODE_SCALES:
+            raise ReplayError(f"decode_scale must be one of {DECODE_SCALES}, got {decode_scale}.")
         if max_regions < 1:
             raise ReplayError(f"max_regions must be >= 1, got {max_regions}.")
         self.classifier = classifier

@@ -5,7 +5,7 @@ from __future__ import annotations
 import os
 from collections.abc import Sequence
 from pathlib import Path
-from typing import Any
+from typing import Any, Final
 
 import cv2
 import numpy as np
@@ -13,10 +13,14 @@ import pandas as pd
 
 from avlogs.errors import ReportError
 from avlogs.eval.figures import draw_confusion, pyplot, save_figure
-from avlogs.io import decode_image, open_flight, schema
+from avlogs.io import decode_image, open_flight
 from avlogs.io.atomic import atomic_path
+from avlogs.io.episode import EpisodeLog, EpisodeStep, read_episode
 
 __all__ = ["plot_confusion_panels", "plot_episode_strip", "plot_moves", "plot_sweep"]
+
+#: The episode strip shows each view decoded at 1/2 size.
+_STRIP_SCALE: Final = 2
 
 
 def plot_confusion_panels(
@@ -98,36 +102,19 @@ def plot_episode_strip(
     episode_path: str | os.PathLike[str], path: str | os.PathLike[str], max_steps: int = 6
 ) -> Path:
     """The views of one saved episode in a row, the salient region circled, the move as
-    an arrow and the top probability written (like the paper's Fig. 9)."""
+    an arrow and the top probability written (like the paper's Fig. 9).
+
+    Each view is decoded at 1/2 scale; the arrow is the step's requested move
+    (``requested_steps`` x the episode's ``step_px``) at that scale.
+
+    Raises:
+        ReportError: The episode has no frames.
+        LogFormatError: The log is not a replayed episode (from :func:`read_episode`).
+    """
     flight = open_flight(episode_path)
-    regions = {t: m.point for _, t, m in flight.iter_messages([schema.TOPIC_SALIENT_REGION])}
-    steps = {t: m.vector for _, t, m in flight.iter_messages([schema.TOPIC_STEP_CMD])}
-    probs = {
-        t: (m.layout.dim[0].label.split(","), np.asarray(m.data))
-        for _, t, m in flight.iter_messages([schema.TOPIC_PROBABILITIES])
-    }
-    tiles: list[np.ndarray[Any, Any]] = []
-    for frame in flight.iter_frames(decode=False):
-        if len(tiles) >= max_steps:
-            break
-        img = decode_image(frame.data, scale=2).copy()
-        t = frame.log_time_ns
-        if t in regions:
-            p = regions[t]
-            cv2.circle(img, (round(p.x / 2), round(p.y / 2)), 28, (0, 255, 255), 2)
-        if t in steps:
-            v = steps[t]
-            c = (img.shape[1] // 2, img.shape[0] // 2)
-            tip = (round(c[0] + v.x * 5), round(c[1] + v.y * 5))  # 10 px steps at 1/2 scale
-            cv2.arrowedLine(img, c, tip, (0, 0, 255), 2, tipLength=0.2)
-        if t in probs:
-            names, values = probs[t]
-            k = int(np.argmax(values))
-            text = f"step {len(tiles)}: {names[k]} {values[k]:.2f}"
-            (w, h), _ = cv2.getTextSize(text, cv2.FONT_HERSHEY_SIMPLEX, 0.6, 1)
-            cv2.rectangle(img, (0, 0), (w + 16, h + 16), (0, 0, 0), -1)
-            cv2.putText(img, text, (8, h + 8), cv2.FONT_HERSHEY_SIMPLEX, 0.6, (255, 255, 255), 1)
-        tiles.append(img)
+    episode = read_episode(flight)
+    views = zip(episode.steps[:max_steps], flight.iter_frames(decode=False), strict=False)
+    tiles = [_strip_tile(episode, step, frame.data) for step, frame in views]
     if not tiles:
         raise ReportError(f"Episode {episode_path} has no frames to draw.")
     strip = np.concatenate(tiles, axis=1)
@@ -135,3 +122,24 @@ def plot_episode_strip(
     with atomic_path(out, ".png") as tmp:
         cv2.imwrite(str(tmp), strip)
     return out
+
+
+def _strip_tile(episode: EpisodeLog, step: EpisodeStep, data: bytes) -> np.ndarray[Any, Any]:
+    """One step's view at 1/:data:`_STRIP_SCALE` with its region, move and top class."""
+    img = decode_image(data, scale=_STRIP_SCALE).copy()
+    if step.region_px is not None:
+        x, y = step.region_px
+        cv2.circle(img, (round(x / _STRIP_SCALE), round(y / _STRIP_SCALE)), 28, (0, 255, 255), 2)
+    if step.requested_steps is not None:
+        dx, dy = (v * episode.step_px / _STRIP_SCALE for v in step.requested_steps)
+        c = (img.shape[1] // 2, img.shape[0] // 2)
+        tip = (round(c[0] + dx), round(c[1] + dy))
+        cv2.arrowedLine(img, c, tip, (0, 0, 255), 2, tipLength=0.2)
+    if step.probabilities:
+        k = int(np.argmax(step.probabilities))
+        name = episode.class_names[k] if k < len(episode.class_names) else f"class_{k}"
+        text = f"step {step.index}: {name} {step.probabilities[k]:.2f}"
+        (w, h), _ = cv2.getTextSize(text, cv2.FONT_HERSHEY_SIMPLEX, 0.6, 1)
+        cv2.rectangle(img, (0, 0), (w + 16, h + 16), (0, 0, 0), -1)
+        cv2.putText(img, text, (8, h + 8), cv2.FONT_HERSHEY_SIMPLEX, 0.6, (255, 255, 255), 1)
+    return img

@@ -6,24 +6,22 @@ recomputed segmentation mask and saliency map as separate toggleable layers, sal
 regions, the image centre and the commanded and executed moves drawn on the image, class
 probabilities with the threshold and the decision as time series, and the 3D scene
 (object, grid lattice, camera trajectory, camera frustum), laid out by a blueprint.
-Entity paths are constants in :mod:`avlogs.viz.entities`; ``docs/viewer.md`` describes
-them. rerun is imported lazily, with an install hint when it is missing.
+Episodes are read with :func:`avlogs.io.episode.read_episode`. The modules by job:
+:mod:`~avlogs.viz.sinks` (files, viewer, merging), :mod:`~avlogs.viz.mapping` (a flight
+onto entities), :mod:`~avlogs.viz.layers` (the recomputed perception). Entity paths are
+constants in :mod:`avlogs.viz.entities`; ``docs/viewer.md`` describes them. rerun is
+imported lazily, with an install hint when it is missing.
 """
 
 from __future__ import annotations
 
+from avlogs.io.episode import EPISODE_TOPICS
 from avlogs.viz import entities
 from avlogs.viz._rerun import INSTALL_HINT, import_rerun, rerun_cli
+from avlogs.viz.config import ViewConfig
 from avlogs.viz.entities import build_blueprint
-from avlogs.viz.recording import (
-    EPISODE_TOPICS,
-    FlightRecording,
-    ViewConfig,
-    ViewResult,
-    log_flight,
-    record_flights,
-    viewer_available,
-)
+from avlogs.viz.mapping import FlightRecording, log_flight
+from avlogs.viz.sinks import ViewResult, record_flights, viewer_available
 
 __all__ = [
     "EPISODE_TOPICS",

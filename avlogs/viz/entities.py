@@ -10,6 +10,8 @@ from __future__ import annotations
 
 from typing import Any, Final
 
+import numpy as np
+
 __all__ = [
     "CAMERA",
     "CENTRE",
@@ -34,6 +36,7 @@ __all__ = [
     "WORLD",
     "build_blueprint",
     "probability_path",
+    "set_time",
 ]
 
 #: Sequence timeline: the frame's index on the image topic (the episode's step).
@@ -99,6 +102,13 @@ ENTITIES: Final = (
     DECISION,
     LOG,
 )
+
+
+def set_time(rec: Any, step: int, log_time_ns: int) -> None:
+    """Set a recording stream's time: ``step`` on :data:`TIMELINE_STEP`, the log time on
+    :data:`TIMELINE_TIME`; what is logged next is stamped with both."""
+    rec.set_time(TIMELINE_STEP, sequence=step)
+    rec.set_time(TIMELINE_TIME, timestamp=np.datetime64(int(log_time_ns), "ns"))
 
 
 def probability_path(class_name: str) -> str:

@@ -97,3 +97,22 @@ def read_rrd(path: Path) -> dict[str, Store]:
                 if ":" in name:
                     cols.setdefault(name, []).extend(batch.column(name).to_pylist())
     return out
+
+
+def read_rows(path: Path, entity: str, component: str) -> list[tuple[int | None, Any]]:
+    """``(step, value)`` of every row of ``entity`` that has ``component`` (in all the
+    file's recordings), sorted by step; static rows have step ``None`` and come first."""
+    from rerun.chunk import RrdReader
+
+    reader = RrdReader(path)
+    rows: list[tuple[int | None, Any]] = []
+    for entry in reader.recordings():
+        for chunk in reader.stream(store=entry):
+            batch = chunk.to_record_batch()
+            names = batch.schema.names
+            if chunk.entity_path != entity or component not in names:
+                continue
+            steps = batch.column("step").to_pylist() if "step" in names else [None] * len(batch)
+            values = batch.column(component).to_pylist()
+            rows.extend((step, value) for step, value in zip(steps, values, strict=True) if value)
+    return sorted(rows, key=lambda r: -1 if r[0] is None else r[0])

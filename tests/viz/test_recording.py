@@ -14,7 +14,7 @@ from avlogs.errors import LogFormatError, ViewError
 from avlogs.io import FlightWriter, open_flight, schema
 from avlogs.types import FlightKind, FlightMeta, FlightSource, Pose
 from avlogs.viz import ViewConfig, entities, log_flight, record_flights, viewer_available
-from avlogs.viz import recording as recording_mod
+from avlogs.viz import sinks as sinks_mod
 from tests.viz.conftest import read_rrd, verify
 
 E = entities
@@ -224,7 +224,7 @@ def test_spawn_streams_and_saves(episodes, tmp_path, monkeypatch):
 
     spawned: list[bool] = []
     stream = tmp_path / "grpc.rrd"  # stands in for the viewer's gRPC connection
-    monkeypatch.setattr(recording_mod, "viewer_available", lambda: (True, ""))
+    monkeypatch.setattr(sinks_mod, "viewer_available", lambda: (True, ""))
     monkeypatch.setattr(rr.RecordingStream, "spawn", lambda self, **kw: spawned.append(True))
     monkeypatch.setattr(rr, "GrpcSink", lambda: rr.FileSink(str(stream)))
     cfg = ViewConfig(spawn=True, perception=False)
@@ -241,12 +241,12 @@ def test_no_viewer_executable(monkeypatch, tmp_path):
     monkeypatch.setenv("PATH", str(tmp_path))
     monkeypatch.setenv("DISPLAY", ":0")
     with pytest.raises(ViewError, match=r"`rerun` command-line tool is not beside"):
-        recording_mod.rerun_cli()
+        sinks_mod.rerun_cli()
     assert viewer_available() == (False, "the `rerun` viewer executable is not installed")
 
 
 def test_failed_merge(episodes, tmp_path, monkeypatch):
-    monkeypatch.setattr(recording_mod, "rerun_cli", lambda: Path("/bin/false"))
+    monkeypatch.setattr(sinks_mod, "rerun_cli", lambda: Path("/bin/false"))
     cfg = ViewConfig(perception=False)
     with pytest.raises(ViewError, match=r"Merging 2 recordings into .*all\.rrd failed"):
         record_flights(episodes, tmp_path / "all.rrd", cfg)

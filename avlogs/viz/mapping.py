@@ -1,0 +1,358 @@
+"""Map one flight — free flight, grid scan or replayed episode — onto rerun entities.
+
+:func:`log_flight` logs the static scene (object, grid lattice, pinhole, image centre,
+series styles), the frames and camera poses (sent as columns, a batch at a time), the
+recomputed perception layers (:mod:`avlogs.viz.layers`) and what is drawn beside the
+frames (:mod:`avlogs.viz.overlays`). An episode is read once, with
+:func:`avlogs.io.episode.read_episode`. Entity paths are in :mod:`avlogs.viz.entities`.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any, Final
+
+import numpy as np
+
+from avlogs.errors import ViewError
+from avlogs.io import Flight
+from avlogs.io import schema as s
+from avlogs.io.episode import EPISODE_TOPICS, EpisodeLog, read_episode
+from avlogs.types import BEBOP2_CAMERA, CameraModel, FlightKind, Pose
+from avlogs.viz import entities as e
+from avlogs.viz._rerun import import_rerun
+from avlogs.viz.config import ViewConfig
+from avlogs.viz.layers import OBJECT_COLOUR, build_layers, log_layers, log_mask_classes
+from avlogs.viz.overlays import OverlayLogger, Overlays
+
+__all__ = [
+    "FlightRecording",
+    "check_flight",
+    "episode_of",
+    "flight_id",
+    "log_flight",
+]
+
+#: Frames sent per ``send_columns`` call (bounds the memory held for one send).
+_BATCH_FRAMES: Final = 64
+
+
+@dataclass(frozen=True, slots=True)
+class FlightRecording:
+    """What one flight's recording holds.
+
+    Attributes:
+        flight: Path of the flight log.
+        recording_id: rerun recording id (the flight id, made unique in one file).
+        frames: Frames on the image topic.
+        steps: Frames logged (every ``every``-th).
+        perceived: Frames with recomputed perception layers.
+        missing: What the recording lacks and why (one sentence each).
+    """
+
+    flight: Path
+    recording_id: str
+    frames: int
+    steps: int
+    perceived: int
+    missing: tuple[str, ...] = ()
+
+
+def flight_id(flight: Flight) -> str:
+    """Return the flight's id from its metadata, else its file name's stem."""
+    return flight.meta.flight_id if flight.meta else flight.path.stem
+
+
+def episode_of(flight: Flight) -> EpisodeLog | None:
+    """Read the flight as an episode when it is one (kind ``episode``), else None.
+
+    Raises:
+        LogFormatError: An episode whose records are malformed.
+    """
+    meta = flight.meta
+    return read_episode(flight) if meta and meta.kind is FlightKind.EPISODE else None
+
+
+def check_flight(flight: Flight, config: ViewConfig) -> None:
+    """Check that the flight has frames to show on ``config.image_topic``.
+
+    Raises:
+        ViewError: The topic is missing, of another type, or empty.
+    """
+    info = flight.summary.topic(config.image_topic)
+    if info is None:
+        have = [t.topic for t in flight.summary.topics]
+        raise ViewError(
+            f"{flight.path} has no camera frames: topic {config.image_topic!r} is not in it;"
+            f" it has {have}. Pass --image-topic, or a flight log written by avlogs."
+        )
+    if info.msgtype != s.TYPE_COMPRESSED_IMAGE:
+        raise ViewError(
+            f"Topic {config.image_topic!r} in {flight.path} has type {info.msgtype!r};"
+            f" expected {s.TYPE_COMPRESSED_IMAGE!r}. Pass --image-topic with a topic of that"
+            " type, or convert the log with `avlogs import`."
+        )
+    if info.count == 0:
+        raise ViewError(
+            f"{flight.path} has no frames on {config.image_topic!r} (0 messages); nothing to"
+            " show. Pass a flight that recorded camera frames."
+        )
+
+
+def _media_type(data: bytes) -> str:
+    return "image/png" if data[:4] == b"\x89PNG" else "image/jpeg"
+
+
+@dataclass(frozen=True, slots=True)
+class _Queued:
+    step: int
+    log_time_ns: int
+    data: bytes
+    pose: Pose | None
+
+
+class _FlightLogger:
+    """Logs one flight into a recording stream (the state of one pass)."""
+
+    def __init__(self, rr: Any, rec: Any, flight: Flight, camera: CameraModel) -> None:
+        self.rr = rr
+        self.rec = rec
+        self.flight = flight
+        self.camera = camera
+        self.batch: list[_Queued] = []
+
+    # -- static scene ----------------------------------------------------------------
+    def log_static(self) -> None:
+        rr, rec, cam = self.rr, self.rec, self.camera
+        meta = self.flight.meta
+        rec.log(e.WORLD, rr.ViewCoordinates.RIGHT_HAND_Z_UP, static=True)
+        grid = meta.grid if meta else None
+        size_m = 0.1 * grid.standoff_m if grid else 0.02
+        label = meta.label if meta and meta.label else "object"
+        rec.log(
+            e.OBJECT,
+            rr.Points3D([[0.0, 0.0, 0.0]], radii=[size_m], colors=[OBJECT_COLOUR], labels=[label]),
+            static=True,
+        )
+        if grid is not None:
+            cells = [
+                grid.cell_position_m(ix, iy)
+                for iy in range(-grid.half_y, grid.half_y + 1)
+                for ix in range(-grid.half_x, grid.half_x + 1)
+            ]
+            rec.log(
+                e.GRID,
+                rr.Points3D(cells, radii=[0.12 * grid.spacing_m], colors=[(150, 150, 150)]),
+                static=True,
+            )
+        plane_m = 0.3 * grid.standoff_m if grid else 0.1
+        rec.log(
+            e.IMAGE,
+            rr.Pinhole(
+                image_from_camera=[[cam.fx_px, 0, cam.cx_px], [0, cam.fy_px, cam.cy_px], [0, 0, 1]],
+                resolution=[cam.width_px, cam.height_px],
+                camera_xyz=rr.ViewCoordinates.RDF,
+                image_plane_distance=plane_m,
+            ),
+            static=True,
+        )
+        rec.log(
+            e.CENTRE,
+            rr.Points2D(
+                [[cam.cx_px, cam.cy_px]], radii=[5.0], colors=[(255, 255, 255)], labels=["centre"]
+            ),
+            static=True,
+        )
+        log_mask_classes(rr, rec)
+        rec.log(
+            e.THRESHOLD,
+            rr.SeriesLines(names=["threshold"], colors=[(128, 128, 128)], widths=[1.5]),
+            static=True,
+        )
+        rec.log(
+            e.DECISION,
+            rr.SeriesPoints(
+                names=["decision"], colors=[(0, 0, 0)], markers=["diamond"], marker_sizes=[8.0]
+            ),
+            static=True,
+        )
+
+    def describe(self, frames: int, episode: EpisodeLog | None) -> None:
+        meta = self.flight.meta
+        if meta is None:
+            text = f"{self.flight.path.name}: not an avlogs flight; {frames} frames"
+        else:
+            text = f"{meta.flight_id}: {meta.kind.value} of a {meta.label or 'unlabelled'}"
+            if meta.instance:
+                text += f" ({meta.instance})"
+            text += f", {frames} frames, source {meta.source.value}"
+            if episode is not None:
+                text += f"; {episode.mode or '?'} replay of {episode.source_flight or '?'}"
+                if episode.threshold is not None:
+                    text += f", threshold {episode.threshold:g}"
+        self.log_text(text)
+
+    def log_text(self, text: str, level: str = "INFO") -> None:
+        self.rec.log(e.LOG, self.rr.TextLog(text, level=level))
+
+    # -- per frame -------------------------------------------------------------------
+    def add_frame(self, step: int, log_time_ns: int, data: bytes, pose: Pose | None) -> None:
+        """Queue a frame (and its camera pose) for the next columnar send."""
+        self.batch.append(_Queued(step, log_time_ns, data, pose))
+        if len(self.batch) >= _BATCH_FRAMES:
+            self.send_frames()
+
+    def _indexes(self, rows: list[_Queued]) -> list[Any]:
+        times = np.array([r.log_time_ns for r in rows], dtype="datetime64[ns]")
+        return [
+            self.rr.TimeColumn(e.TIMELINE_STEP, sequence=[r.step for r in rows]),
+            self.rr.TimeColumn(e.TIMELINE_TIME, timestamp=times),
+        ]
+
+    def send_frames(self) -> None:
+        """Send the queued frames and poses as columns (far cheaper than a log per row)."""
+        if not self.batch:
+            return
+        rr, rec = self.rr, self.rec
+        rec.send_columns(
+            e.RGB,
+            indexes=self._indexes(self.batch),
+            columns=rr.EncodedImage.columns(
+                blob=[b.data for b in self.batch],
+                media_type=[_media_type(b.data) for b in self.batch],
+                draw_order=np.full(len(self.batch), -20.0, dtype=np.float32),
+            ),
+        )
+        posed = [(b, b.pose) for b in self.batch if b.pose is not None]
+        if posed:
+            rec.send_columns(
+                e.CAMERA,
+                indexes=self._indexes([b for b, _ in posed]),
+                columns=rr.Transform3D.columns(
+                    translation=np.array([p.position_m for _, p in posed], dtype=np.float64),
+                    quaternion=np.array([p.orientation_xyzw for _, p in posed], dtype=np.float64),
+                ),
+            )
+        self.batch.clear()
+
+
+def _missing(flight: Flight, config: ViewConfig, episode: EpisodeLog | None) -> list[str]:
+    """Sentences saying what the flight lacks for a full recording."""
+    have = {t.topic for t in flight.summary.topics if t.count > 0}
+    out: list[str] = []
+    name = flight.path.name
+    if flight.meta is None:
+        out.append(
+            f"{name} has no avlogs metadata: no label, grid or camera model; using the Bebop 2"
+            " camera model"
+        )
+    if episode is not None:
+        lacks = [f"{t} ({what})" for t, what in EPISODE_TOPICS.items() if t not in have]
+        if lacks:
+            out.append(
+                f"{name} is an episode without perception data: it lacks {', '.join(lacks)};"
+                " the recording shows its images and poses only"
+                + (", with recomputed perception layers" if config.perception else "")
+            )
+        if s.TOPIC_STEP_EXEC in have and episode.cell_px is None:
+            out.append(f"{name} has no grid spec; executed moves cannot be drawn in pixels")
+    if config.pose_topic not in have:
+        out.append(f"{name} has no poses on {config.pose_topic!r}; the 3D view shows no camera")
+    return out
+
+
+def log_flight(
+    rec: Any,
+    flight: Flight,
+    config: ViewConfig | None = None,
+    *,
+    recording_id: str | None = None,
+    warn: Callable[[str], None] | None = None,
+    episode: EpisodeLog | None = None,
+) -> FlightRecording:
+    """Log one flight into a rerun recording stream the caller set up (sinks, blueprint).
+
+    Args:
+        rec: A ``rerun.RecordingStream``.
+        flight: The opened flight log.
+        config: What to show; defaults to :class:`~avlogs.viz.ViewConfig`.
+        recording_id: Reported in the result (default: the flight id).
+        warn: Called with each sentence about what the recording lacks.
+        episode: The flight read as an episode, when the caller has read it already
+            (default: read here when the flight is one, see :func:`episode_of`).
+
+    Returns:
+        What was logged.
+
+    Raises:
+        ViewError: The flight has no camera frames on ``config.image_topic``, or the
+            rerun SDK is missing.
+        LogFormatError: An episode whose records are malformed.
+    """
+    cfg = config if config is not None else ViewConfig()
+    check_flight(flight, cfg)
+    rr, _ = import_rerun()
+    if episode is None:
+        episode = episode_of(flight)
+    overlays = Overlays.of_episode(episode) if episode else Overlays.of_flight(flight)
+    camera = flight.meta.camera if flight.meta else BEBOP2_CAMERA
+    lg = _FlightLogger(rr, rec, flight, camera)
+    drawn = OverlayLogger(rr, rec, overlays, (camera.cx_px, camera.cy_px))
+    info = flight.summary.topic(cfg.image_topic)
+    frames_total = info.count if info else 0
+    missing = _missing(flight, cfg, episode)
+    first_ns = flight.summary.start_ns
+    e.set_time(rec, 0, first_ns)
+    lg.log_static()
+    lg.describe(frames_total, episode)
+    for text in missing:
+        lg.log_text(text, level="WARN")
+        if warn is not None:
+            warn(text)
+
+    positions: list[tuple[float, float, float]] = []
+    steps = perceived = 0
+    last = (0, first_ns)
+    pose_topic = cfg.pose_topic if flight.summary.topic(cfg.pose_topic) else None
+    for frame in flight.iter_frames(
+        image_topic=cfg.image_topic, pose_topic=pose_topic, decode=False
+    ):
+        i = frame.index
+        # Records belong to the latest frame at or before their time: those before this
+        # frame complete the previous step.
+        if i > 0:
+            e.set_time(rec, *last)
+        drawn.flush(frame.log_time_ns, last[0], complete=i > 0)
+        last = (i, frame.log_time_ns)
+        if frame.pose is not None:
+            positions.append(frame.pose.position_m)
+        if i % cfg.every:
+            continue
+        lg.add_frame(i, frame.log_time_ns, frame.data, frame.pose)
+        steps += 1
+        if cfg.perception:
+            e.set_time(rec, i, frame.log_time_ns)
+            log_layers(rr, rec, build_layers(frame.data, camera, cfg))
+            perceived += 1
+    lg.send_frames()
+    e.set_time(rec, *last)
+    drawn.flush(math.inf, last[0], complete=True)
+    e.set_time(rec, *last)
+    drawn.log_decision()
+    if positions:
+        rec.log(
+            e.TRAJECTORY,
+            rr.LineStrips3D([positions], colors=[(255, 200, 0)], radii=[0.0015]),
+            static=True,
+        )
+    return FlightRecording(
+        flight=flight.path,
+        recording_id=recording_id or flight_id(flight),
+        frames=frames_total,
+        steps=steps,
+        perceived=perceived,
+        missing=tuple(missing),
+    )
