@@ -123,8 +123,9 @@ class LocalExecutor:
 
 def _stop(pool: ProcessPoolExecutor) -> None:
     """Cancel what has not started and end the workers now (an error or Ctrl-C)."""
+    # The pool forgets its processes on shutdown: take them first.
+    procs: dict[Any, Any] = dict(getattr(pool, "_processes", None) or {})
     pool.shutdown(wait=False, cancel_futures=True)
-    procs: dict[Any, Any] = getattr(pool, "_processes", None) or {}
     for proc in list(procs.values()):
         if proc.is_alive():
             proc.terminate()

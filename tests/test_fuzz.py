@@ -15,10 +15,10 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from avlogs.cli.info import describe
 from avlogs.errors import AvlogsError
 from avlogs.io import load_manifest, open_flight, verify_manifest
 from avlogs.io.bags import ImportConfig, import_log
+from avlogs.io.describe import describe_flight
 from avlogs.io.recover import recover
 from avlogs.io.schema import TOPIC_IMAGE, TOPIC_POSE
 
@@ -63,7 +63,7 @@ def exercise_flight(path: Path, tmp: Path) -> None:
     """Everything a user may do with a flight file."""
     with contextlib.suppress(AvlogsError):
         flight = open_flight(path)
-        describe(flight, TOPIC_IMAGE, TOPIC_POSE, 100_000_000)
+        describe_flight(flight, TOPIC_IMAGE, TOPIC_POSE, 100_000_000)
         for frame in flight.iter_frames(scale=4):
             flight.frame_at(frame.log_time_ns, decode=False)
     with contextlib.suppress(AvlogsError):

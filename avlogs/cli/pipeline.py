@@ -11,49 +11,18 @@ resumes where it stopped (training itself resumes from its last complete epoch).
 from __future__ import annotations
 
 import argparse
-import hashlib
-import json
-import sys
-import time
-from collections.abc import Callable
-from dataclasses import dataclass
 from pathlib import Path
-from typing import Any, Final
+from typing import Any
 
 from avlogs.cli._common import add_verb
+from avlogs.cli.stages import (
+    DEMO_MANIFEST,
+    PIPELINE_PRESETS,
+    Stages,
+    run_stage,
+    run_verb_in_process,
+)
 from avlogs.errors import ConfigError
-from avlogs.io.atomic import write_atomic
-
-#: Pipeline presets: the dataset, training and replay settings of each.
-PIPELINE_PRESETS: Final[dict[str, dict[str, Any]]] = {
-    "tiny": {
-        "dataset": "preset",
-        "episodes_per_grid": 10,
-        "threshold": 0.9,
-        "sweep": (0.5, 0.7, 0.9),
-        "save_episodes": 2,
-        "bootstrap": 200,
-    },
-    "demo": {
-        "dataset": "manifest",
-        "episodes_per_grid": 100,
-        "threshold": 0.9,
-        "sweep": (0.5, 0.6, 0.7, 0.8, 0.9, 0.95),
-        "save_episodes": 3,
-        "bootstrap": 2000,
-    },
-    "paper": {
-        "dataset": "preset",
-        "episodes_per_grid": 200,
-        "threshold": 0.9,
-        "sweep": (0.5, 0.7, 0.8, 0.9, 0.95, 0.99),
-        "save_episodes": 5,
-        "bootstrap": 2000,
-    },
-}
-
-#: The committed definition of the demo dataset, relative to the repository root.
-DEMO_MANIFEST: Final = Path(__file__).resolve().parents[2] / "data" / "manifest.yaml"
 
 
 def add_parser(sub: Any) -> None:
@@ -78,51 +47,15 @@ def add_parser(sub: Any) -> None:
     p.add_argument("--quiet", action="store_true")
 
 
-@dataclass
-class _Ctx:
-    out: Path
-    quiet: bool
-
-    def log(self, text: str) -> None:
-        if not self.quiet:
-            print(f"pipeline: {text}", file=sys.stderr, flush=True)
-
-
-def _key(parts: dict[str, Any]) -> str:
-    return hashlib.sha256(json.dumps(parts, sort_keys=True, default=str).encode()).hexdigest()[:16]
-
-
-def _stage(
-    ctx: _Ctx, name: str, key: dict[str, Any], outputs: list[Path], work: Callable[[], None]
-) -> None:
-    marker = ctx.out / ".stages" / f"{name}.json"
-    k = _key(key)
-    if marker.exists() and all(p.exists() for p in outputs):
-        try:
-            if json.loads(marker.read_text()).get("key") == k:
-                ctx.log(f"{name}: done already (skipped)")
-                return
-        except ValueError:
-            pass  # a damaged marker: redo the stage
-    ctx.log(f"{name}: running")
-    t0 = time.time()
-    work()
-    record = {"key": k, "inputs": key, "seconds": round(time.time() - t0, 1)}
-    write_atomic(marker, json.dumps(record, default=str))
-    ctx.log(f"{name}: done in {time.time() - t0:.0f} s")
-
-
-def _verb(argv: list[str]) -> None:
-    from avlogs.cli.main import run_verb
-
-    run_verb(argv)
+def _argv(*parts: object) -> list[str]:
+    return [str(p) for p in parts]
 
 
 def run(args: argparse.Namespace) -> int:
     """Run (or resume) every stage; print where the report is."""
     preset = PIPELINE_PRESETS[args.preset]
     out = Path(args.out or f"runs/{args.preset}")
-    ctx = _Ctx(out, args.quiet)
+    ctx = Stages(out, args.quiet)
     q = ["--quiet"] if args.quiet else []
     data = out / "data"
     manifest = args.manifest
@@ -131,52 +64,25 @@ def run(args: argparse.Namespace) -> int:
     if manifest is not None and not Path(manifest).exists():
         raise ConfigError(f"Manifest {manifest} does not exist; pass --manifest or a --preset.")
     if manifest is not None:
-        sim = ["simulate", "--manifest", manifest, "--out", str(data)]
+        sim = _argv("simulate", "--manifest", manifest, "--out", data)
         used_manifest = Path(manifest)
         sim_key: dict[str, Any] = {"manifest": Path(manifest).read_text()}
     else:
-        sim = ["simulate", "--preset", args.preset, "--seed", str(args.seed), "--out", str(data)]
+        sim = _argv("simulate", "--preset", args.preset, "--seed", args.seed, "--out", data)
         used_manifest = data / "manifest.yaml"
         sim_key = {"preset": args.preset, "seed": args.seed}
-    _stage(
-        ctx,
-        "simulate",
-        sim_key,
-        [data],
-        lambda: _verb([*sim, "--workers", str(args.workers), *q]),
-    )
+    sim += ["--workers", str(args.workers), *q]
+    run_stage(ctx, "simulate", sim_key, [data], lambda: run_verb_in_process(sim))
     run_dir = out / "run"
     train_key = {**sim_key, "preset": args.preset}
-    _stage(
-        ctx,
-        "train",
-        train_key,
-        [run_dir / "checkpoints" / "best.json"],
-        lambda: _verb(
-            [
-                "train",
-                "--manifest",
-                str(used_manifest),
-                "--root",
-                str(data),
-                "--out",
-                str(run_dir),
-                "--preset",
-                args.preset,
-                "--threads",
-                str(args.threads),
-                *(["--resume"] if (run_dir / "config.json").exists() else []),
-                *q,
-            ]
-        ),
-    )
-    _stage(
-        ctx,
-        "eval",
-        train_key,
-        [run_dir / "eval_offline" / "offline.json"],
-        lambda: _verb(["eval", "--mode", "offline", "--run", str(run_dir), *q]),
-    )
+    resume = ["--resume"] if (run_dir / "config.json").exists() else []
+    train = _argv("train", "--manifest", used_manifest, "--root", data, "--out", run_dir)
+    train += [*_argv("--preset", args.preset, "--threads", args.threads), *resume, *q]
+    best = run_dir / "checkpoints" / "best.json"
+    run_stage(ctx, "train", train_key, [best], lambda: run_verb_in_process(train))
+    evaluate = ["eval", "--mode", "offline", "--run", str(run_dir), *q]
+    offline = run_dir / "eval_offline" / "offline.json"
+    run_stage(ctx, "eval", train_key, [offline], lambda: run_verb_in_process(evaluate))
     replay_dir = out / "replay"
     sweep = ",".join(str(t) for t in preset["sweep"] if t != preset["threshold"])
     replay_key = {
@@ -185,71 +91,23 @@ def run(args: argparse.Namespace) -> int:
         "threshold": preset["threshold"],
         "sweep": sweep,
     }
-    _stage(
-        ctx,
-        "replay",
-        replay_key,
-        [replay_dir / "results.parquet"],
-        lambda: _verb(
-            [
-                "replay",
-                "--run",
-                str(run_dir),
-                "--manifest",
-                str(used_manifest),
-                "--root",
-                str(data),
-                "--out",
-                str(replay_dir),
-                "--mode",
-                "passive,active,random,oracle",
-                "--threshold",
-                str(preset["threshold"]),
-                "--sweep",
-                sweep,
-                "--episodes-per-grid",
-                str(preset["episodes_per_grid"]),
-                "--workers",
-                str(args.workers),
-                "--save-episodes",
-                str(preset["save_episodes"]),
-                *q,
-            ]
-        ),
-    )
+    replay = _argv("replay", "--run", run_dir, "--manifest", used_manifest, "--root", data)
+    replay += _argv("--out", replay_dir, "--mode", "passive,active,random,oracle")
+    replay += _argv("--threshold", preset["threshold"], "--sweep", sweep, "--workers", args.workers)
+    replay += _argv("--episodes-per-grid", preset["episodes_per_grid"])
+    replay += [*_argv("--save-episodes", preset["save_episodes"]), *q]
+    results = replay_dir / "results.parquet"
+    run_stage(ctx, "replay", replay_key, [results], lambda: run_verb_in_process(replay))
     report_dir = out / "report"
-    _stage(
-        ctx,
-        "report",
-        replay_key,
-        [report_dir / "report.html"],
-        lambda: _verb(
-            [
-                "report",
-                str(replay_dir),
-                "--out",
-                str(report_dir),
-                "--bootstrap",
-                str(preset["bootstrap"]),
-                "--title",
-                f"avlogs {args.preset} pipeline",
-            ]
-        ),
-    )
-    if not args.no_view:
-        episodes = sorted((replay_dir / "episodes").glob("*-active-*.mcap"))
-        if episodes:
-            _stage(
-                ctx,
-                "view",
-                replay_key,
-                [report_dir / "episodes.rrd"],
-                lambda: _verb(
-                    ["view", *map(str, episodes), "--out", str(report_dir / "episodes.rrd"), *q]
-                ),
-            )
-    print(
-        f"report: {report_dir / 'report.html'} (and report.md); recording: "
-        f"{report_dir / 'episodes.rrd'}"
-    )
+    title = f"avlogs {args.preset} pipeline"
+    report = _argv("report", replay_dir, "--out", report_dir, "--bootstrap", preset["bootstrap"])
+    report += ["--title", title]
+    page = report_dir / "report.html"
+    run_stage(ctx, "report", replay_key, [page], lambda: run_verb_in_process(report))
+    rrd = report_dir / "episodes.rrd"
+    episodes = sorted((replay_dir / "episodes").glob("*-active-*.mcap"))
+    if not args.no_view and episodes:
+        view = ["view", *map(str, episodes), "--out", str(rrd), *q]
+        run_stage(ctx, "view", replay_key, [rrd], lambda: run_verb_in_process(view))
+    print(f"report: {page} (and report.md); recording: {rrd}")
     return 0

@@ -102,32 +102,16 @@ def add_parser(sub: Any) -> None:
 
 def run(args: argparse.Namespace) -> int:
     """Train; print a summary line (or JSON)."""
-    from avlogs.models import (
-        TrainOptions,
-        prepare_training,
-        run_training,
-        training_summary,
-    )
+    from avlogs.models import prepare_training, run_training, training_summary
+    from avlogs.models.setup import options_from
 
     def split(text: str | None) -> tuple[str, ...] | None:
         return None if text is None else tuple(c.strip() for c in text.split(",") if c.strip())
 
-    options = TrainOptions(
-        epochs=args.epochs,
-        batch_size=args.batch_size,
-        learning_rate=args.lr,
-        optimizer=args.optimizer,
-        momentum=args.momentum,
-        weight_decay=args.weight_decay,
-        seed=args.seed,
-        val_fraction=args.val_fraction,
-        augment=args.augment,
-        input_size=args.input_size,
-        channels=args.channels,
-        classes=split(args.classes),
-        segmentation=args.segment,
-        kinds=split(args.kinds),
-        cache_dir=False if args.no_cache else args.cache_dir,
+    options = options_from(
+        {**vars(args), "learning_rate": args.lr, "segmentation": args.segment}
+        | {"classes": split(args.classes), "kinds": split(args.kinds)}
+        | {"cache_dir": False if args.no_cache else args.cache_dir}
     )
     out = Path(args.out) if args.out is not None else Path("runs") / f"train-{args.preset}"
     plan = prepare_training(

@@ -21,7 +21,6 @@ __all__ = [
     "build_vector3_stamped",
     "camera_from_msg",
     "ns_from_stamp",
-    "pose_from_msg",
 ]
 
 _NS_PER_S = 1_000_000_000
@@ -68,15 +67,6 @@ def build_pose_stamped(stamp_ns: int, pose: Pose, frame_id: str = s.FRAME_WORLD)
                 x=float(qx), y=float(qy), z=float(qz), w=float(qw)
             ),
         ),
-    )
-
-
-def pose_from_msg(msg: Any) -> Pose:
-    """Return the :class:`Pose` of a ``PoseStamped`` (or a bare ``Pose``) message."""
-    p = msg.pose if hasattr(msg, "pose") else msg
-    return Pose(
-        position_m=(p.position.x, p.position.y, p.position.z),
-        orientation_xyzw=(p.orientation.x, p.orientation.y, p.orientation.z, p.orientation.w),
     )
 
 

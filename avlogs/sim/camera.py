@@ -16,7 +16,6 @@ from avlogs.errors import SimError
 from avlogs.types import CameraModel, Pose
 
 __all__ = [
-    "camera_axes",
     "look_at_rotation",
     "mjcf_camera_attrs",
     "pose_from_rotation",
@@ -91,11 +90,6 @@ def look_at_rotation(eye_m: npt.ArrayLike, target_m: npt.ArrayLike, roll_rad: fl
     c, s = math.cos(roll_rad), math.sin(roll_rad)
     right, down = c * right + s * down, -s * right + c * down
     return np.stack([right, down, fwd], axis=1)
-
-
-def camera_axes(rotation: Mat3) -> tuple[Mat3, Mat3, Mat3]:
-    """Return (right, down, forward) world vectors of an optical rotation."""
-    return rotation[:, 0], rotation[:, 1], rotation[:, 2]
 
 
 def quat_xyzw_from_matrix(r: Mat3) -> tuple[float, float, float, float]:
