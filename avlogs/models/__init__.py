@@ -39,15 +39,14 @@ from avlogs.models.run_folder import (
     load_trained,
     resolve_checkpoint,
 )
+from avlogs.models.runtime import resolve_device, set_torch_threads
 from avlogs.models.setup import (
     SEGMENTATIONS,
     TrainingPlan,
     TrainOptions,
     make_segmenter,
     prepare_training,
-    resolve_device,
     run_training,
-    set_torch_threads,
     train_from_manifest,
     training_summary,
 )

@@ -22,7 +22,7 @@ from avlogs.errors import ReplayError
 from avlogs.executor import Executor, make_executor
 from avlogs.io import Flight, open_flight
 from avlogs.io.episode import STEP_NS, EpisodeDecision, EpisodeLog, EpisodeStep, write_episode
-from avlogs.models.setup import single_thread
+from avlogs.models.runtime import single_thread
 from avlogs.replay.controllers import (
     ActiveConfig,
     ActiveController,
