@@ -26,10 +26,13 @@ from typing import Any, Protocol, TypeVar
 
 from avlogs.errors import ConfigError
 
-__all__ = ["Executor", "LocalExecutor", "make_executor"]
+__all__ = ["Executor", "LocalExecutor", "OnResult", "make_executor"]
 
 T = TypeVar("T")
 R = TypeVar("R")
+
+#: Called as ``on_result(task index, result)`` in the caller's process as each task ends.
+OnResult = Callable[[int, R], None]
 
 
 class Executor(Protocol):
@@ -41,11 +44,7 @@ class Executor(Protocol):
         ...
 
     def map(
-        self,
-        fn: Callable[[T], R],
-        tasks: Sequence[T],
-        *,
-        on_result: Callable[[int, R], None] | None = None,
+        self, fn: Callable[[T], R], tasks: Sequence[T], *, on_result: OnResult[R] | None = None
     ) -> list[R]:
         """Return ``[fn(t) for t in tasks]``, in task order."""
         ...
@@ -76,13 +75,9 @@ class LocalExecutor:
         return self._workers
 
     def map(
-        self,
-        fn: Callable[[T], R],
-        tasks: Sequence[T],
-        *,
-        on_result: Callable[[int, R], None] | None = None,
+        self, fn: Callable[[T], R], tasks: Sequence[T], *, on_result: OnResult[R] | None = None
     ) -> list[R]:
-        """Return ``[fn(t) for t in tasks]`` in task order (see the module docstring)."""
+        """Run the tasks here or on the pool; results in task order (module docstring)."""
         items = list(tasks)
         if self._workers == 1 or len(items) <= 1:
             out: list[R] = []
@@ -94,10 +89,7 @@ class LocalExecutor:
         return self._pool_map(fn, items, on_result)
 
     def _pool_map(
-        self,
-        fn: Callable[[T], R],
-        items: list[T],
-        on_result: Callable[[int, R], None] | None,
+        self, fn: Callable[[T], R], items: list[T], on_result: OnResult[R] | None
     ) -> list[R]:
         results: dict[int, R] = {}
         pool = ProcessPoolExecutor(
@@ -144,4 +136,3 @@ def make_executor(
     if kind == "local":
         return LocalExecutor(workers, initializer)
     raise ConfigError(f"--executor {kind!r} is unknown; use local.")
-

@@ -30,7 +30,8 @@ from avlogs.replay.engine import EpisodeConfig
 from avlogs.replay.index import load_or_build_view_index
 from avlogs.replay.run import ReplayConfig, replay
 from avlogs.replay.views import ViewPerceiver, build_perception_table
-from avlogs.sim.flights import FlightSpec, GridScanConfig, generate_flight
+from avlogs.sim.flight_config import FlightSpec, GridScanConfig
+from avlogs.sim.flights import generate_flight
 from avlogs.types import FlightKind, Split
 
 

@@ -30,7 +30,8 @@ from _harness import Row, print_table, write_result
 
 from avlogs.io import decode_image, open_flight, schema
 from avlogs.perception import SegmentationConfig, iou, segment
-from avlogs.sim.flights import CaptureConfig, FlightSpec, GridScanConfig, generate_flight
+from avlogs.sim.flight_config import CaptureConfig, FlightSpec, GridScanConfig
+from avlogs.sim.flights import generate_flight
 from avlogs.types import DEFAULT_CLASSES, FlightKind, Split
 
 METHODS = ("border", "hsv", "grabcut", "none")

@@ -31,7 +31,7 @@ from avlogs.sim import (
     generate_flight,
     pose_from_rotation,
 )
-from avlogs.sim.flights import CaptureConfig
+from avlogs.sim.flight_config import CaptureConfig
 from avlogs.types import BEBOP2_CAMERA, FlightKind, Split
 
 

@@ -110,7 +110,8 @@ def render_grid_and_free(root: Path, frames_per_cell: int = 1) -> dict[str, Path
 
     The real simulator and writer; used by the replay and viewer fixtures.
     """
-    from avlogs.sim.flights import FlightSpec, FreeFlightConfig, GridScanConfig, generate_flight
+    from avlogs.sim.flight_config import FlightSpec, FreeFlightConfig, GridScanConfig
+    from avlogs.sim.flights import generate_flight
 
     grid = FlightSpec(
         flight_id="mug-grid",

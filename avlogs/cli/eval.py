@@ -16,7 +16,7 @@ import json
 from pathlib import Path
 from typing import Any
 
-from avlogs.cli._common import add_verb
+from avlogs.cli._common import add_verb, flags
 
 
 def add_parser(sub: Any) -> None:
@@ -52,20 +52,8 @@ def run(args: argparse.Namespace) -> int:
     """Evaluate; print the accuracy line (or the JSON)."""
     from avlogs.eval.offline import evaluate_run
 
-    result, summary, out = evaluate_run(
-        args.run,
-        split=args.split,
-        checkpoint=args.checkpoint,
-        out=args.out,
-        manifest=args.manifest,
-        root=args.root,
-        cache_dir=args.cache_dir,
-        batch_size=args.batch_size,
-        device=args.device,
-        threads=args.threads,
-        workers=args.workers,
-        progress=not args.quiet,
-    )
+    names = "split checkpoint out manifest root cache_dir batch_size device threads workers"
+    result, summary, out = evaluate_run(args.run, **flags(args, names))
     if args.json:
         print(json.dumps(summary))
     else:

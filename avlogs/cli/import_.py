@@ -6,7 +6,7 @@ import argparse
 import json
 from typing import Any
 
-from avlogs.cli._common import add_verb
+from avlogs.cli._common import add_verb, flags
 from avlogs.io.bags import DEFAULT_TOPICS, ImportConfig, ImportReport, import_log
 
 
@@ -56,18 +56,8 @@ def _text(r: ImportReport) -> str:
 
 def run(args: argparse.Namespace) -> int:
     """Import and print the summary."""
-    config = ImportConfig(
-        label=args.label,
-        flight_id=args.flight_id,
-        image_topic=args.image_topic,
-        pose_topic=args.pose_topic,
-        cmd_topic=args.cmd_topic,
-        takeoff_topic=args.takeoff_topic,
-        land_topic=args.land_topic,
-        camera_info_topic=args.camera_info_topic,
-        jpeg_quality=args.jpeg_quality,
-        pose_is_camera=args.pose_is_camera,
-    )
+    topics = "image_topic pose_topic cmd_topic takeoff_topic land_topic camera_info_topic"
+    config = ImportConfig(**flags(args, f"label flight_id {topics} jpeg_quality pose_is_camera"))
     report = import_log(args.source, args.out, config)
     if args.json:
         print(

@@ -13,7 +13,7 @@ import argparse
 import sys
 from typing import Any, cast
 
-from avlogs.cli._common import add_verb
+from avlogs.cli._common import add_verb, flags
 from avlogs.errors import ConfigError
 from avlogs.replay.run import MODES
 
@@ -104,20 +104,10 @@ def run(args: argparse.Namespace) -> int:
         base=base,
         save_episodes=args.save_episodes,
     )
-    result = run_experiment(
-        args.run,
-        experiment,
-        args.out,
-        flights=args.flights,
-        manifest=args.manifest,
-        root=args.root,
-        split=args.split,
-        checkpoint=args.checkpoint,
-        cache_dir=args.cache_dir,
-        workers=args.workers,
-        threads=args.threads,
-        progress=None if args.quiet else lambda text: print(text, file=sys.stderr),
-    )
+    names = "flights manifest root split checkpoint cache_dir workers threads"
+    say = None if args.quiet else lambda text: print(text, file=sys.stderr)
+    kwargs = flags(args, names) | {"progress": say}
+    result = run_experiment(args.run, experiment, args.out, **kwargs)
     if result.episodes:
         _record(list(result.episodes), result.out / "episodes" / "episodes.rrd", args.quiet)
     g = result.results.groupby(["mode", "threshold"], sort=False)

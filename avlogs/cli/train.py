@@ -21,7 +21,7 @@ import json
 from pathlib import Path
 from typing import Any
 
-from avlogs.cli._common import add_verb
+from avlogs.cli._common import add_verb, flags
 from avlogs.models.train_config import TRAIN_PRESETS
 from avlogs.types import SEGMENTATION_METHODS
 
@@ -114,18 +114,8 @@ def run(args: argparse.Namespace) -> int:
         | {"cache_dir": False if args.no_cache else args.cache_dir}
     )
     out = Path(args.out) if args.out is not None else Path("runs") / f"train-{args.preset}"
-    plan = prepare_training(
-        out,
-        args.manifest,
-        options,
-        root=args.root,
-        preset=args.preset,
-        resume=args.resume,
-        device=args.device,
-        threads=args.threads,
-        workers=args.workers,
-        progress=not args.quiet,
-    )
+    names = "root preset resume device threads workers"
+    plan = prepare_training(out, args.manifest, options, **flags(args, names))
     result = run_training(plan, progress=not args.quiet)
     summary = training_summary(plan, result)
     if args.json:

@@ -9,14 +9,9 @@ from numpy.typing import NDArray
 
 from avlogs.errors import ModelError
 from avlogs.models.config import CnnConfig
+from avlogs.perception._image import describe_value, is_bgr
 
 __all__ = ["preprocess", "to_batch_array", "to_input"]
-
-
-def _describe(value: object) -> str:
-    if isinstance(value, np.ndarray):
-        return f"array of dtype {value.dtype}, shape {value.shape}"
-    return type(value).__name__
 
 
 def to_batch_array(
@@ -39,15 +34,10 @@ def to_batch_array(
         ModelError: If ``images`` is not uint8 with 3 channels, is empty, or (without
             ``resize``) has another size than the config's.
     """
-    given = _describe(images)
+    given = describe_value(images)
     if isinstance(images, np.ndarray) and images.ndim == 3:
         images = images[None]
-    if (
-        not isinstance(images, np.ndarray)
-        or images.dtype != np.uint8
-        or images.ndim != 4
-        or images.shape[3] != 3
-    ):
+    if not is_bgr(images, 4):
         raise ModelError(
             "The CNN input must be uint8 BGR frames of shape (N, H, W, 3) or (H, W, 3); got "
             f"{given}."

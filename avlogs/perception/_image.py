@@ -2,20 +2,31 @@
 
 from __future__ import annotations
 
-from typing import Any
+from typing import Any, TypeGuard
 
 import numpy as np
 from numpy.typing import NDArray
 
 from avlogs.errors import PerceptionError
 
-__all__ = ["check_bgr", "check_image", "check_map", "check_mask"]
+__all__ = ["check_bgr", "check_image", "check_map", "check_mask", "describe_value", "is_bgr"]
 
 
-def _describe(value: object) -> str:
+def describe_value(value: object) -> str:
+    """Say what ``value`` is, for an error message (an array's dtype and shape)."""
     if isinstance(value, np.ndarray):
         return f"array of dtype {value.dtype}, shape {value.shape}"
     return f"{type(value).__name__}"
+
+
+def is_bgr(value: object, ndim: int) -> TypeGuard[NDArray[np.uint8]]:
+    """Whether ``value`` is a uint8 array of ``ndim`` axes whose last holds 3 channels."""
+    return (
+        isinstance(value, np.ndarray)
+        and value.dtype == np.uint8
+        and value.ndim == ndim
+        and value.shape[-1] == 3
+    )
 
 
 def check_bgr(image: Any, where: str) -> NDArray[np.uint8]:
@@ -24,14 +35,9 @@ def check_bgr(image: Any, where: str) -> NDArray[np.uint8]:
     Raises:
         PerceptionError: If ``image`` is not a non-empty ``uint8`` array of shape (H, W, 3).
     """
-    if (
-        not isinstance(image, np.ndarray)
-        or image.dtype != np.uint8
-        or image.ndim != 3
-        or image.shape[2] != 3
-    ):
+    if not is_bgr(image, 3):
         raise PerceptionError(
-            f"{where} needs a uint8 BGR image of shape (H, W, 3); got {_describe(image)}. "
+            f"{where} needs a uint8 BGR image of shape (H, W, 3); got {describe_value(image)}. "
             "Decode frames with cv2.imdecode(buf, cv2.IMREAD_COLOR)."
         )
     if image.shape[0] == 0 or image.shape[1] == 0:
@@ -53,7 +59,8 @@ def check_image(image: Any, where: str) -> NDArray[np.uint8]:
         or not (image.ndim == 2 or (image.ndim == 3 and image.shape[2] == 3))
     ):
         raise PerceptionError(
-            f"{where} needs a uint8 image of shape (H, W) or (H, W, 3) BGR; got {_describe(image)}."
+            f"{where} needs a uint8 image of shape (H, W) or (H, W, 3) BGR; got"
+            f" {describe_value(image)}."
         )
     if image.shape[0] == 0 or image.shape[1] == 0:
         raise PerceptionError(
@@ -75,7 +82,7 @@ def check_map(saliency: Any, where: str) -> NDArray[np.floating[Any]]:
     ):
         raise PerceptionError(
             f"{where} needs a float32 or float64 saliency map of shape (H, W); got "
-            f"{_describe(saliency)}."
+            f"{describe_value(saliency)}."
         )
     if saliency.size == 0:
         raise PerceptionError(
@@ -101,6 +108,6 @@ def check_mask(mask: Any, name: str, where: str) -> NDArray[np.bool_]:
     ):
         raise PerceptionError(
             f"{where}: {name} must be a bool or integer mask of shape (H, W); got "
-            f"{_describe(mask)}."
+            f"{describe_value(mask)}."
         )
     return mask.astype(bool, copy=False)

@@ -10,7 +10,7 @@ from __future__ import annotations
 import os
 import zlib
 from collections.abc import Callable, Sequence
-from dataclasses import asdict, dataclass, field
+from dataclasses import asdict, dataclass, field, replace
 from pathlib import Path
 from typing import Any, Final, Literal
 
@@ -41,7 +41,7 @@ from avlogs.replay.views import (
     ViewSource,
     load_or_build_table,
 )
-from avlogs.types import FlightKind, FlightMeta, Pose
+from avlogs.types import FlightKind, Pose
 
 __all__ = [
     "MODES",
@@ -366,18 +366,14 @@ def save_episode(
     src = flight.meta
     if src is None:
         raise ReplayError(f"{flight.path} has no avlogs metadata; cannot save its episodes.")
-    meta = FlightMeta(
+    meta = replace(
+        src,
         flight_id=f"{src.flight_id}-{config.mode}-{episode_number:04d}",
-        label=src.label,
         kind=FlightKind.EPISODE,
-        source=src.source,
-        camera=src.camera,
-        instance=src.instance,
-        split=src.split,
-        grid=src.grid,
         generator="avlogs replay",
         generator_version=__version__,
         seed=config.seed,
+        extra={},
     )
     t0 = flight.summary.start_ns
     steps: list[EpisodeStep] = []

@@ -69,11 +69,7 @@ def plot_sweep(
     lines2 = ax2.get_legend_handles_labels()
     ax.legend(lines[0] + lines2[0], lines[1] + lines2[1], loc="lower right")
     ax.set_title("Speed–accuracy trade-off (active)")
-    fig.tight_layout()
-    out = Path(path)
-    save_figure(fig, out)
-    plt.close(fig)
-    return out
+    return _finish(plt, fig, path)
 
 
 def plot_moves(results: pd.DataFrame, path: str | os.PathLike[str]) -> Path:
@@ -91,11 +87,7 @@ def plot_moves(results: pd.DataFrame, path: str | os.PathLike[str]) -> Path:
     ax.legend()
     ax.grid(alpha=0.3)
     ax.set_title("Distribution of moves")
-    fig.tight_layout()
-    out = Path(path)
-    save_figure(fig, out)
-    plt.close(fig)
-    return out
+    return _finish(plt, fig, path)
 
 
 def plot_episode_strip(
@@ -143,3 +135,12 @@ def _strip_tile(episode: EpisodeLog, step: EpisodeStep, data: bytes) -> np.ndarr
         cv2.rectangle(img, (0, 0), (w + 16, h + 16), (0, 0, 0), -1)
         cv2.putText(img, text, (8, h + 8), cv2.FONT_HERSHEY_SIMPLEX, 0.6, (255, 255, 255), 1)
     return img
+
+
+def _finish(plt: Any, fig: Any, path: str | os.PathLike[str]) -> Path:
+    """Lay out, save (atomically) and close a figure; return its path."""
+    fig.tight_layout()
+    out = Path(path)
+    save_figure(fig, out)
+    plt.close(fig)
+    return out

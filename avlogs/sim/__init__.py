@@ -26,16 +26,15 @@ from avlogs.io.manifest import (
 )
 from avlogs.sim.camera import look_at_rotation, mjcf_camera_attrs, pose_from_rotation, project_point
 from avlogs.sim.dataset import GenerationReport, generate_dataset
-from avlogs.sim.flights import (
+from avlogs.sim.flight_config import (
     GENERATOR,
     SIM_VERSION,
     CaptureConfig,
     FlightSpec,
     FreeFlightConfig,
     GridScanConfig,
-    build_grid_spec,
-    generate_flight,
 )
+from avlogs.sim.flights import build_grid_spec, generate_flight
 from avlogs.sim.objects import ObjectInstance, build_instance
 from avlogs.sim.presets import PRESETS, PresetConfig, build_preset, entry_from_spec, spec_from_entry
 from avlogs.sim.render import SceneRenderer

@@ -12,6 +12,7 @@ from __future__ import annotations
 import math
 import os
 from collections.abc import Callable, Iterator
+from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
@@ -29,9 +30,7 @@ from avlogs.sim.flight_config import (
     START_NS,
     CaptureConfig,
     FlightSpec,
-    FreeFlightConfig,
     GridScanConfig,
-    config_from_dict,
 )
 from avlogs.sim.objects import build_instance
 from avlogs.sim.render import SceneRenderer
@@ -45,18 +44,7 @@ from avlogs.types import (
     Pose,
 )
 
-__all__ = [
-    "GENERATOR",
-    "SIM_VERSION",
-    "START_NS",
-    "CaptureConfig",
-    "FlightSpec",
-    "FreeFlightConfig",
-    "GridScanConfig",
-    "build_grid_spec",
-    "config_from_dict",
-    "generate_flight",
-]
+__all__ = ["build_grid_spec", "generate_flight"]
 
 def build_grid_spec(scene: Scene, config: GridScanConfig, camera: CameraModel) -> GridSpec:
     """Return the lattice of a grid scan of ``scene`` (centre cell looks at the object)."""
@@ -152,16 +140,7 @@ class _Sensor:
 def _camera_for(spec: FlightSpec, camera: CameraModel) -> CameraModel:
     if spec.capture.distort:
         return camera
-    return CameraModel(
-        width_px=camera.width_px,
-        height_px=camera.height_px,
-        fx_px=camera.fx_px,
-        fy_px=camera.fy_px,
-        cx_px=camera.cx_px,
-        cy_px=camera.cy_px,
-        distortion=(0.0,) * len(camera.distortion),
-        distortion_model=camera.distortion_model,
-    )
+    return replace(camera, distortion=(0.0,) * len(camera.distortion))
 
 
 def _free_poses(

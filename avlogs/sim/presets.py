@@ -14,7 +14,7 @@ import numpy as np
 
 from avlogs.errors import ConfigError
 from avlogs.io.manifest import Manifest, ManifestEntry
-from avlogs.sim.flights import (
+from avlogs.sim.flight_config import (
     CaptureConfig,
     FlightSpec,
     FreeFlightConfig,
