@@ -18,6 +18,7 @@ RANKS = {
     "_version": 0,
     "types": 1,
     "executor": 1,
+    "checks": 0,
     "io": 2,
     "perception": 3,
     "sim": 3,

@@ -5,6 +5,7 @@ from __future__ import annotations
 from dataclasses import asdict, dataclass
 from typing import Any
 
+from avlogs.checks import check_number
 from avlogs.errors import ModelError
 from avlogs.types import DEFAULT_CLASSES
 
@@ -63,9 +64,7 @@ class CnnConfig:
             "pool2",
         )
         for name in ints:
-            value = getattr(self, name)
-            if isinstance(value, bool) or not isinstance(value, int) or value < 1:
-                raise ModelError(f"CnnConfig.{name} must be a positive int, got {value!r}.")
+            check_number(ModelError, f"CnnConfig.{name}", getattr(self, name), 1, integer=True)
         if self.in_channels not in (1, 3):
             raise ModelError(
                 f"CnnConfig.in_channels must be 3 (colour) or 1 (grey), got {self.in_channels!r}."

@@ -29,6 +29,7 @@ import cv2
 import numpy as np
 from numpy.typing import NDArray
 
+from avlogs.checks import check_number
 from avlogs.errors import PerceptionError
 from avlogs.perception._image import check_bgr, check_mask
 from avlogs.types import SEGMENTATION_METHODS
@@ -130,16 +131,10 @@ class SegmentationConfig:
             raise PerceptionError(
                 f"Unknown component rule keep={self.keep!r}; expected 'all', 'largest' or 'center'."
             )
-        if not 0.0 < self.work_scale <= 1.0:
-            raise PerceptionError(
-                f"SegmentationConfig.work_scale must be in (0, 1], got {self.work_scale!r}."
-            )
+        e, o = PerceptionError, "SegmentationConfig."
+        check_number(e, o + "work_scale", self.work_scale, 0.0, 1.0, low_open=True)
         for name in ("s_min", "v_min", "v_max"):
-            value = getattr(self, name)
-            if not isinstance(value, int) or not 0 <= value <= 255:
-                raise PerceptionError(
-                    f"SegmentationConfig.{name} must be an int in [0, 255], got {value!r}."
-                )
+            check_number(e, o + name, getattr(self, name), 0, 255, integer=True)
         if self.v_min > self.v_max:
             raise PerceptionError(
                 f"SegmentationConfig.v_min ({self.v_min}) must not exceed v_max ({self.v_max})."
@@ -151,53 +146,21 @@ class SegmentationConfig:
                     f"SegmentationConfig.hue_ranges entries must satisfy 0 <= low <= high "
                     f"<= 180 (OpenCV hue), got {(low, high)!r}."
                 )
-        if self.kernel_px is not None and self.kernel_px < 0:
-            raise PerceptionError(
-                f"SegmentationConfig.kernel_px must be >= 0 or None, got {self.kernel_px!r}."
-            )
-        if not isinstance(self.min_work_px, int) or self.min_work_px < 0:
-            raise PerceptionError(
-                f"SegmentationConfig.min_work_px must be an int >= 0, got {self.min_work_px!r}."
-            )
-        if not 0.0 < self.border_frac < 0.5:
-            raise PerceptionError(
-                f"SegmentationConfig.border_frac must be in (0, 0.5), got {self.border_frac!r}."
-            )
-        if not isinstance(self.hist_bins, int) or not 2 <= self.hist_bins <= 180:
-            raise PerceptionError(
-                f"SegmentationConfig.hist_bins must be an int in [2, 180], got {self.hist_bins!r}."
-            )
-        if not isinstance(self.border_sides, int) or not 1 <= self.border_sides <= 4:
-            raise PerceptionError(
-                f"SegmentationConfig.border_sides must be an int in [1, 4], "
-                f"got {self.border_sides!r}."
-            )
-        if not 0.0 <= self.edge_weight <= 1.0:
-            raise PerceptionError(
-                f"SegmentationConfig.edge_weight must be in [0, 1], got {self.edge_weight!r}."
-            )
-        if not 0.0 < self.bg_max <= 1.0:
-            raise PerceptionError(
-                f"SegmentationConfig.bg_max must be in (0, 1], got {self.bg_max!r}."
-            )
-        if self.blur_px < 0:
-            raise PerceptionError(f"SegmentationConfig.blur_px must be >= 0, got {self.blur_px!r}.")
-        if self.center_sigma <= 0.0:
-            raise PerceptionError(
-                f"SegmentationConfig.center_sigma must be > 0, got {self.center_sigma!r}."
-            )
-        if not 0.0 <= self.min_area_frac < 1.0:
-            raise PerceptionError(
-                f"SegmentationConfig.min_area_frac must be in [0, 1), got {self.min_area_frac!r}."
-            )
-        if not 0.0 < self.rect_frac <= 1.0:
-            raise PerceptionError(
-                f"SegmentationConfig.rect_frac must be in (0, 1], got {self.rect_frac!r}."
-            )
-        if self.iterations < 1:
-            raise PerceptionError(
-                f"SegmentationConfig.iterations must be >= 1, got {self.iterations!r}."
-            )
+        if self.kernel_px is not None:
+            check_number(e, o + "kernel_px", self.kernel_px, 0, integer=True)
+        check_number(e, o + "min_work_px", self.min_work_px, 0, integer=True)
+        check_number(
+            e, o + "border_frac", self.border_frac, 0.0, 0.5, low_open=True, high_open=True
+        )
+        check_number(e, o + "hist_bins", self.hist_bins, 2, 180, integer=True)
+        check_number(e, o + "border_sides", self.border_sides, 1, 4, integer=True)
+        check_number(e, o + "edge_weight", self.edge_weight, 0.0, 1.0)
+        check_number(e, o + "bg_max", self.bg_max, 0.0, 1.0, low_open=True)
+        check_number(e, o + "blur_px", self.blur_px, 0, integer=True)
+        check_number(e, o + "center_sigma", self.center_sigma, 0.0, low_open=True)
+        check_number(e, o + "min_area_frac", self.min_area_frac, 0.0, 1.0, high_open=True)
+        check_number(e, o + "rect_frac", self.rect_frac, 0.0, 1.0, low_open=True)
+        check_number(e, o + "iterations", self.iterations, 1, integer=True)
 
 
 @dataclass(frozen=True, slots=True, eq=False)
