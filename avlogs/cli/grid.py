@@ -1,4 +1,10 @@
-"""``avlogs grid FLIGHT --out GRID.mcap --standoff-m Z``: a real flight made replayable."""
+"""``avlogs grid FLIGHT --out GRID.mcap --standoff-m Z``: a real flight made replayable.
+
+Fit a lattice to a flight's camera poses (plane perpendicular to the mean viewing
+direction, centred on the median position or --origin) and write the flight again as a
+grid scan; then report which cells have views, the holes and the duplicates. Replay it
+with `avlogs replay ... --tolerance 0.5`.
+"""
 
 from __future__ import annotations
 
@@ -12,18 +18,13 @@ from avlogs.io import open_flight
 from avlogs.replay.binning import bin_flight, estimate_grid
 from avlogs.replay.index import build_view_index
 
+#: The verb's line in ``avlogs --help``.
+SUMMARY = "bin a (real) free flight's poses onto a lattice: a replayable grid scan"
+
 
 def add_parser(sub: Any) -> None:
     """Register the ``grid`` verb."""
-    p = add_verb(
-        sub,
-        "grid",
-        "bin a (real) free flight's poses onto a lattice: a replayable grid scan",
-        "Fit a lattice to a flight's camera poses (plane perpendicular to the"
-        " mean viewing direction, centred on the median position or --origin) and write"
-        " the flight again as a grid scan; then report which cells have views, the holes"
-        " and the duplicates. Replay it with `avlogs replay ... --tolerance 0.5`.",
-    )
+    p = add_verb(sub, "grid", SUMMARY, __doc__ or "")
     p.add_argument("flight", metavar="FLIGHT", help="an imported or simulated flight")
     p.add_argument("--out", required=True, help="the grid-scan flight to write")
     p.add_argument(

@@ -1,4 +1,10 @@
-"""``avlogs import SRC --out flight.mcap``: a ROS bag or MCAP log as an avlogs flight."""
+"""``avlogs import SRC --out flight.mcap``: a ROS bag or MCAP log as an avlogs flight.
+
+Convert a real flight (ROS 1 .bag, ROS 2 bag folder with sqlite3 or mcap storage, or a
+bare .mcap) into an avlogs flight log. Defaults follow the bebop_autonomy driver's
+topics; raw images are encoded to JPEG, odometry becomes the camera pose. The summary
+lists what was imported and what was skipped.
+"""
 
 from __future__ import annotations
 
@@ -9,18 +15,13 @@ from typing import Any
 from avlogs.cli._common import add_verb, flags
 from avlogs.io.bags import DEFAULT_TOPICS, ImportConfig, ImportReport, import_log
 
+#: The verb's line in ``avlogs --help``.
+SUMMARY = "convert a ROS 1 bag, ROS 2 bag folder or MCAP log into a flight log"
+
 
 def add_parser(sub: Any) -> None:
     """Register the ``import`` verb."""
-    p = add_verb(
-        sub,
-        "import",
-        "convert a ROS 1 bag, ROS 2 bag folder or MCAP log into a flight log",
-        "Convert a real flight (ROS 1 .bag, ROS 2 bag folder with sqlite3 or"
-        " mcap storage, or a bare .mcap) into an avlogs flight log. Defaults follow the"
-        " bebop_autonomy driver's topics; raw images are encoded to JPEG, odometry becomes"
-        " the camera pose. The summary lists what was imported and what was skipped.",
-    )
+    p = add_verb(sub, "import", SUMMARY, __doc__ or "")
     p.add_argument("source", metavar="SRC", help="the bag file, bag folder or .mcap")
     p.add_argument("--out", required=True, help="the flight log to write (.mcap)")
     p.add_argument("--label", default="unknown", help="object class of the flight")
