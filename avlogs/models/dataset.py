@@ -10,10 +10,10 @@ atomically (a temporary folder, then ``os.replace``), and memory-mapped on later
 so no epoch and no later run decodes JPEG again.
 
 Segmentation is a plain callable (uint8 BGR (H, W, 3) → uint8 BGR (H, W, 3)) passed in
-by the caller, with a name that enters the cache key: this layer must not import
-:mod:`avlogs.perception`, and the CLI (which may) builds the callable. It is applied to
-the frame as decoded (at the reduced scale), before resizing; None (the default) trains
-on raw frames.
+by the caller, with a name that enters the cache key (this module takes any callable;
+:func:`avlogs.models.setup.make_segmenter` builds the one a named method means). It is
+applied to the frame as decoded (at the reduced scale), before resizing; None (the
+default) trains on raw frames.
 
 :func:`load_flight_refs` turns a manifest's entries of some kinds (free flights by
 default) into :class:`FlightRef` values; everything else takes plain refs, so frames
