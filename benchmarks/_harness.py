@@ -3,6 +3,9 @@
 This VM's speed drifts up to 3x between runs, so every ratio is taken from runs
 interleaved in one process (A, B, C, A, B, C, ...), per round, and the median over
 rounds is reported; absolute figures are medians with min–max.
+
+Results go to ``benchmarks/results/`` (what ``make bench`` collects), or to the folder
+named by the environment variable ``AVLOGS_BENCH_RESULTS`` (the tests use a temporary one).
 """
 
 from __future__ import annotations
@@ -18,7 +21,14 @@ from dataclasses import asdict, dataclass
 from pathlib import Path
 from typing import Any
 
+#: Where results go unless ``AVLOGS_BENCH_RESULTS`` names another folder.
 RESULTS = Path(__file__).resolve().parent / "results"
+RESULTS_ENV = "AVLOGS_BENCH_RESULTS"
+
+
+def results_dir() -> Path:
+    """The folder results are written to (and read from by ``run_all.py``)."""
+    return Path(os.environ.get(RESULTS_ENV) or RESULTS)
 
 
 @dataclass
@@ -107,9 +117,10 @@ def print_table(rows: list[Row], title: str) -> None:
 
 
 def write_result(name: str, rows: list[Row], extra: dict[str, Any]) -> Path:
-    """Write ``results/NAME.json`` (atomically) with the rows, raw data and machine."""
-    RESULTS.mkdir(parents=True, exist_ok=True)
-    path = RESULTS / f"{name}.json"
+    """Write ``NAME.json`` (atomically) to :func:`results_dir` with the rows, raw data, machine."""
+    folder = results_dir()
+    folder.mkdir(parents=True, exist_ok=True)
+    path = folder / f"{name}.json"
     tmp = path.with_suffix(".json.tmp")
     payload = {"benchmark": name, "machine": machine_info(), "rows": [asdict(r) for r in rows]}
     payload.update(extra)

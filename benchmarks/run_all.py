@@ -1,8 +1,11 @@
 """Run every benchmark script in this folder and print one combined table.
 
-Each script prints its own table and writes ``results/NAME.json`` with ``rows``
+Every ``*.py`` here not starting with ``_`` is a benchmark script (adding the file
+registers it). Each prints its own table and writes ``results/NAME.json`` with ``rows``
 (figure, ours, peer, ratio, target, met). This runner collects the rows of the scripts
-it ran and writes ``RESULTS.md`` with the date and machine.
+it ran and writes ``RESULTS.md`` with the date and machine. ``--results DIR`` (or the
+environment variable ``AVLOGS_BENCH_RESULTS``) sends the JSON files and ``RESULTS.md`` to
+``DIR`` instead.
 
 Run: ``make bench`` (or ``.venv/bin/python benchmarks/run_all.py [--quick] [NAME...]``).
 """
@@ -11,6 +14,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 import subprocess
 import sys
 import time
@@ -18,7 +22,14 @@ from pathlib import Path
 
 HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE))
-from _harness import RESULTS, Row, machine_info, print_table  # noqa: E402
+from _harness import (  # noqa: E402
+    RESULTS,
+    RESULTS_ENV,
+    Row,
+    machine_info,
+    print_table,
+    results_dir,
+)
 
 
 def scripts() -> list[Path]:
@@ -31,7 +42,16 @@ def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__)
     ap.add_argument("names", nargs="*", help="benchmarks to run (default: all)")
     ap.add_argument("--quick", action="store_true", help="smoke run: check the scripts run")
+    ap.add_argument(
+        "--results",
+        type=Path,
+        default=None,
+        help="folder for the JSON results and RESULTS.md (default: benchmarks/results/ and"
+        " benchmarks/RESULTS.md)",
+    )
     args = ap.parse_args()
+    if args.results is not None:
+        os.environ[RESULTS_ENV] = str(args.results.resolve())  # the scripts inherit it
     chosen = [p for p in scripts() if not args.names or p.stem in args.names]
     rows: list[Row] = []
     failed: list[str] = []
@@ -44,21 +64,21 @@ def main() -> int:
         if res.returncode != 0:
             failed.append(script.name)
             continue
-        result = RESULTS / f"{script.stem}.json"
+        result = results_dir() / f"{script.stem}.json"
         if result.exists() and result.stat().st_mtime >= t0:
             for r in json.loads(result.read_text()).get("rows", []):
                 rows.append(Row(**{k: r.get(k) for k in Row.__dataclass_fields__}))
     title = "all benchmarks" + (" (quick: speed not meaningful)" if args.quick else "")
     print_table(rows, title)
     if not args.quick and not args.names:
-        write_markdown(rows)
+        write_markdown(rows, HERE if results_dir() == RESULTS else results_dir())
     if failed:
         print(f"error: benchmark scripts failed: {', '.join(failed)}", file=sys.stderr)
         return 1
     return 0
 
 
-def write_markdown(rows: list[Row]) -> None:
+def write_markdown(rows: list[Row], folder: Path) -> None:
     info = machine_info()
     lines = [
         "# Benchmark results",
@@ -73,7 +93,7 @@ def write_markdown(rows: list[Row]) -> None:
     ]
     for r in rows:
         lines.append("| " + " | ".join(c.replace("|", "/") for c in r.cells()) + " |")
-    (HERE / "RESULTS.md").write_text("\n".join(lines) + "\n")
+    (folder / "RESULTS.md").write_text("\n".join(lines) + "\n")
 
 
 if __name__ == "__main__":

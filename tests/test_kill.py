@@ -20,17 +20,21 @@ AVLOGS = [sys.executable, "-m", "avlogs"]
 
 
 def _kill_when(proc: subprocess.Popen[bytes], ready, timeout_s: float = 120) -> bool:
-    """SIGKILL ``proc`` as soon as ``ready()`` is true; False if it finished first."""
+    """SIGKILL ``proc`` as soon as ``ready()`` is true.
+
+    True only if ``proc`` died of that SIGKILL; False if it finished first (also when it
+    exited on its own between the last poll and the kill).
+    """
     t0 = time.time()
     while time.time() - t0 < timeout_s:
         if proc.poll() is not None:
             return False
         if ready():
             os.kill(proc.pid, signal.SIGKILL)
-            proc.wait()
-            return True
+            return proc.wait() == -signal.SIGKILL
         time.sleep(0.02)
     proc.kill()
+    proc.wait()
     raise AssertionError("the process neither finished nor reached the kill point")
 
 
@@ -47,7 +51,7 @@ def test_simulate_killed_then_rerun(tmp_path: Path):
     cmd = [*AVLOGS, "simulate", "--preset", "tiny", "--seed", "3", "--out", str(out), "--quiet"]
     proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     killed = _kill_when(proc, lambda: any(out.rglob("*.mcap")) or any(out.rglob("*.partial")))
-    assert killed
+    assert killed, f"simulate finished (status {proc.returncode}) before it could be killed"
     before = _complete_flights(out)  # no partial file under a final name
     assert subprocess.run(cmd, check=False).returncode == 0
     after = _complete_flights(out)
@@ -93,9 +97,11 @@ def test_replay_killed_then_rerun(tmp_path: Path):
         "--quiet",
     ]
     proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    _kill_when(
+    # The cache is written first, then ~1 s of episodes: the kill lands in that window.
+    killed = _kill_when(
         proc, lambda: any((out / "cache").glob("*.npz")) if (out / "cache").exists() else False
     )
+    assert killed, f"replay finished (status {proc.returncode}) before it could be killed"
     # Whatever is there is whole: no results table, or a complete one; no half cache file.
     assert not (out / "results.parquet").exists() or len(pd.read_parquet(out / "results.parquet"))
     assert subprocess.run(cmd, stdout=subprocess.DEVNULL, check=False).returncode == 0

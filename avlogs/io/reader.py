@@ -3,28 +3,39 @@
 :func:`open_flight` checks the file (MCAP magic at both ends, a summary section) and
 reads only its summary and metadata; nothing stays open. :class:`Flight` then reads what
 is asked for, opening the file per call, so a ``Flight`` is a plain value that can be
-passed to worker processes. Chunk CRCs are checked by default.
+passed to worker processes. Every read goes through ``mcap``'s ``SeekingReader``; chunk
+CRCs are checked by default.
+
+What a damaged file makes ``mcap``, the CDR decoder or libjpeg raise is translated into
+:class:`~avlogs.errors.LogFormatError` (``raise ... from err``) right where those
+libraries are called, and nowhere else: any other exception is a bug and keeps its type.
 """
 
 from __future__ import annotations
 
+import contextlib
+import io
 import os
 import struct
 from collections.abc import Iterator, Sequence
 from dataclasses import dataclass, field, replace
 from pathlib import Path
-from typing import IO, Any
+from typing import Any, Final, TypeVar
 
+import cv2
 import numpy as np
 import numpy.typing as npt
+import zstandard
 from mcap.exceptions import McapError, RecordLengthLimitExceeded
 from mcap.reader import SeekingReader
 from mcap.records import Channel, Message, Schema
+from mcap.stream_reader import CRCValidationError
+from mcap.summary import Summary
+from rosbags.serde import SerdeError
 
 from avlogs.errors import LogError, LogFormatError, LogTruncatedError, TopicNotFoundError
 from avlogs.io import schema as s
-from avlogs.io.chunks import ChunkRef, RawMessage, can_fast_read, iter_chunk_messages
-from avlogs.io.codec import deserialize
+from avlogs.io.codec import deserialize, typestore
 from avlogs.io.images import decode_image
 from avlogs.io.messages import ns_from_stamp
 from avlogs.io.poses import DEFAULT_POSE_TOLERANCE_NS, PoseMatch, PoseTrack, match_pose
@@ -40,6 +51,32 @@ from avlogs.types import (
 )
 
 __all__ = ["Flight", "FlightSummary", "Frame", "TopicInfo", "meta_from_record", "open_flight"]
+
+T = TypeVar("T")
+
+#: Pose topic types :meth:`Flight.read_poses` reads (``Odometry`` comes from imports).
+POSE_TYPES: Final = (s.TYPE_POSE_STAMPED, "nav_msgs/msg/Odometry")
+
+#: Smallest complete MCAP file: magic, footer record (opcode, length, 20 bytes), magic.
+_MIN_MCAP_BYTES: Final = 2 * len(s.MCAP_MAGIC) + 1 + 8 + 20
+
+#: What ``mcap``'s reader raises on bytes that are not valid MCAP: its own errors
+#: (``EndOfFile``, ``InvalidMagic``, ``RecordLengthLimitExceeded``, ...), a chunk whose
+#: CRC fails, a record cut short inside a field (``struct.error``), a string field that
+#: is not UTF-8, a record length inside a chunk too large for any buffer
+#: (``OverflowError``), an id the summary does not define (``KeyError`` from its look-ups
+#: of channels and schemas), and a compressed chunk that does not decompress (``lz4``
+#: reports a bare ``RuntimeError``). Caught around calls into ``mcap`` only.
+_MCAP_DAMAGE: Final = (
+    McapError,
+    CRCValidationError,
+    struct.error,
+    UnicodeDecodeError,
+    OverflowError,
+    KeyError,
+    zstandard.ZstdError,
+    RuntimeError,
+)
 
 
 @dataclass(frozen=True, slots=True)
@@ -65,7 +102,6 @@ class FlightSummary:
     end_ns: int
     chunk_count: int
     metadata: dict[str, dict[str, str]] = field(default_factory=dict)
-    chunks: tuple[ChunkRef, ...] = ()
 
     @property
     def duration_s(self) -> float:
@@ -136,7 +172,7 @@ def meta_from_record(record: dict[str, str], path: Path | str = "") -> FlightMet
             extra=extra,
             **kwargs,
         )
-    except (KeyError, ValueError, TypeError) as err:
+    except (KeyError, ValueError, TypeError, AttributeError) as err:  # fields of bad shape
         raise LogFormatError(
             f"Metadata record {s.METADATA_NAME!r} in {path} is malformed ({type(err).__name__}:"
             f" {err}); it has keys {sorted(record)}. See docs/format.md for the fields."
@@ -167,7 +203,7 @@ def _check_file(path: Path) -> int:
             f"{path} is not an MCAP file (starts with {head[:8]!r}, expected the MCAP magic"
             f" {s.MCAP_MAGIC!r}). Pass an .mcap flight log."
         )
-    if size < 2 * len(s.MCAP_MAGIC) or tail != s.MCAP_MAGIC:
+    if size < _MIN_MCAP_BYTES or tail != s.MCAP_MAGIC:
         raise LogTruncatedError(
             f"{path} looks truncated: it starts as MCAP but has no footer ({size} bytes, ends"
             f" with {tail!r}). Salvage its complete chunks with"
@@ -176,15 +212,58 @@ def _check_file(path: Path) -> int:
     return size
 
 
-def _reader(f: IO[bytes], validate_crcs: bool) -> SeekingReader:
-    return SeekingReader(f, validate_crcs=validate_crcs)
+class _LogFile(io.BufferedReader):
+    """A log opened for ``mcap``, whose reads and seeks stop at the end of the file.
+
+    Lengths and offsets in a damaged file can be anything up to 2**64; passed to the OS
+    as they are, they fail far from the damage (``MemoryError`` allocating a read buffer,
+    ``OverflowError``, ``OSError`` seeking). Clamped to the file, they run into its end,
+    which ``mcap`` reports as damage (``EndOfFile``, ``struct.error``).
+    """
+
+    def __init__(self, path: Path) -> None:
+        super().__init__(io.FileIO(path, "rb"))
+        self._size = os.fstat(self.fileno()).st_size
+
+    def read(self, size: int | None = -1, /) -> bytes:
+        if size is None or size < 0 or size > self._size:
+            size = self._size
+        return super().read(size)
+
+    def seek(self, offset: int, whence: int = os.SEEK_SET, /) -> int:
+        if whence == os.SEEK_CUR:
+            offset, whence = self.tell() + offset, os.SEEK_SET
+        elif whence == os.SEEK_END:
+            offset, whence = self._size + offset, os.SEEK_SET
+        return super().seek(min(max(offset, 0), self._size), whence)
 
 
-def _translate(err: Exception, path: Path) -> LogFormatError:
+def _open_reader(path: Path, validate_crcs: bool) -> tuple[_LogFile, SeekingReader]:
+    """Open ``path`` and an ``mcap`` reader on it (which checks the magic)."""
+    try:
+        f = _LogFile(path)
+    except OSError as err:
+        raise LogError(f"Cannot read {path}: {err.strerror}.") from err
+    try:
+        with _mcap_errors(path):
+            return f, SeekingReader(f, validate_crcs=validate_crcs)
+    except BaseException:
+        f.close()
+        raise
+
+
+def _translate(err: Exception, path: Path) -> LogError:
+    if isinstance(err, OSError):
+        return LogError(f"Cannot read {path}: {err.strerror or err}.")
     if isinstance(err, RecordLengthLimitExceeded):
         return LogTruncatedError(
             f"{path} looks truncated or corrupt ({type(err).__name__}: {err}). Salvage it with"
             f" `avlogs recover {path} --out FIXED.mcap`."
+        )
+    if isinstance(err, CRCValidationError):
+        return LogFormatError(
+            f"{path}: a chunk fails its CRC check ({err}). The file is corrupt; try"
+            f" `avlogs recover {path} --out FIXED.mcap`, which keeps the intact chunks."
         )
     return LogFormatError(
         f"{path} is a damaged MCAP file ({type(err).__name__}: {err}). Try"
@@ -192,17 +271,29 @@ def _translate(err: Exception, path: Path) -> LogFormatError:
     )
 
 
-_READ_ERRORS = (
-    McapError,
-    ValueError,
-    EOFError,
-    OSError,
-    KeyError,
-    IndexError,
-    AssertionError,
-    OverflowError,
-    struct.error,
-)
+@contextlib.contextmanager
+def _mcap_errors(path: Path) -> Iterator[None]:
+    """Translate what ``mcap`` raises on a damaged file (or a failing disk) in the block."""
+    try:
+        yield
+    except (*_MCAP_DAMAGE, OSError) as err:
+        raise _translate(err, path) from err
+
+
+def _guarded(items: Iterator[T], path: Path) -> Iterator[T]:
+    """Yield from ``mcap``'s iterator ``items``, translating what it raises on damage.
+
+    Only the step into ``mcap`` (``next``) is guarded: an exception raised by whoever
+    consumes the items is not caught here.
+    """
+    while True:
+        try:
+            item = next(items)
+        except StopIteration:
+            return
+        except (*_MCAP_DAMAGE, OSError) as err:
+            raise _translate(err, path) from err
+        yield item
 
 
 def open_flight(path: str | os.PathLike[str], *, validate_crcs: bool = True) -> Flight:
@@ -210,26 +301,24 @@ def open_flight(path: str | os.PathLike[str], *, validate_crcs: bool = True) -> 
 
     Raises:
         LogError: The file does not exist or cannot be read.
-        LogFormatError: Empty, not MCAP, no summary section, or malformed metadata.
+        LogFormatError: Empty, not MCAP, no summary section, a damaged header or summary
+            (e.g. a chunk index pointing outside the file), or malformed metadata.
         LogTruncatedError: An MCAP file that ends early.
     """
     p = Path(path)
     size = _check_file(p)
-    try:
-        with open(p, "rb") as f:
-            reader = _reader(f, validate_crcs)
-            header = reader.get_header()
-            summary = reader.get_summary()
-            if summary is None:
-                raise LogFormatError(
-                    f"{p} has no summary section, so it cannot be read by index. Rewrite it"
-                    f" with `avlogs recover {p} --out FIXED.mcap`."
-                )
-            metadata = {rec.name: dict(rec.metadata) for rec in reader.iter_metadata()}
-    except LogFormatError:
-        raise
-    except _READ_ERRORS as err:
-        raise _translate(err, p) from err
+    f, reader = _open_reader(p, validate_crcs)
+    with f, _mcap_errors(p):
+        header = reader.get_header()
+        summary = reader.get_summary()
+        records = list(reader.iter_metadata()) if summary is not None else []
+    if summary is None:
+        raise LogFormatError(
+            f"{p} has no summary section, so it cannot be read by index. Rewrite it"
+            f" with `avlogs recover {p} --out FIXED.mcap`."
+        )
+    _check_summary(p, summary, size)
+    metadata = {rec.name: dict(rec.metadata) for rec in records}
     counts = summary.statistics.channel_message_counts if summary.statistics else {}
     topics = []
     for cid, channel in sorted(summary.channels.items()):
@@ -247,21 +336,37 @@ def open_flight(path: str | os.PathLike[str], *, validate_crcs: bool = True) -> 
         end_ns=stats.message_end_time if stats else 0,
         chunk_count=len(summary.chunk_indexes),
         metadata=metadata,
-        chunks=tuple(
-            ChunkRef(
-                offset=ci.chunk_start_offset,
-                length=ci.chunk_length,
-                start_ns=ci.message_start_time,
-                end_ns=ci.message_end_time,
-                compression=ci.compression,
-                channel_ids=frozenset(ci.message_index_offsets),
-            )
-            for ci in summary.chunk_indexes
-        ),
     )
     record = metadata.get(s.METADATA_NAME)
     meta = meta_from_record(record, p) if record is not None else None
     return Flight(path=p, summary=flight_summary, meta=meta, validate_crcs=validate_crcs)
+
+
+def _check_summary(path: Path, summary: Summary, size: int) -> None:
+    """Refuse a summary whose chunk index points outside the file or at unknown ids."""
+    for channel in summary.channels.values():
+        if channel.schema_id and channel.schema_id not in summary.schemas:
+            raise LogFormatError(
+                f"{path}: channel {channel.id} ({channel.topic!r}) names schema"
+                f" {channel.schema_id}, which the summary does not define (it has"
+                f" {sorted(summary.schemas)}). The summary is damaged; rewrite the file with"
+                f" `avlogs recover {path} --out FIXED.mcap`."
+            )
+    for ci in summary.chunk_indexes:
+        end = ci.chunk_start_offset + ci.chunk_length
+        if ci.chunk_start_offset < len(s.MCAP_MAGIC) or end > size:
+            raise LogFormatError(
+                f"{path}: its chunk index points at bytes {ci.chunk_start_offset}..{end}, outside"
+                f" the file ({size} bytes). The summary is damaged; rewrite the file with"
+                f" `avlogs recover {path} --out FIXED.mcap`."
+            )
+        unknown = sorted(set(ci.message_index_offsets) - set(summary.channels))
+        if unknown:
+            raise LogFormatError(
+                f"{path}: its chunk index names channels {unknown} that the summary does not"
+                f" define (it has {sorted(summary.channels)}). The summary is damaged; rewrite"
+                f" the file with `avlogs recover {path} --out FIXED.mcap`."
+            )
 
 
 @dataclass(frozen=True, slots=True)
@@ -306,49 +411,21 @@ class Flight:
         """Yield raw ``(schema, channel, message)`` records in log-time order.
 
         ``start_ns`` is inclusive, ``end_ns`` exclusive; only chunks that overlap are read.
+
+        Raises:
+            LogFormatError: The file is damaged (a chunk fails its CRC check, a record is
+                cut short, ...).
         """
-        try:
-            with open(self.path, "rb") as f:
-                reader = _reader(f, self.validate_crcs)
-                yield from reader.iter_messages(
+        f, reader = _open_reader(self.path, self.validate_crcs)
+        with f:
+            yield from _guarded(
+                reader.iter_messages(
                     topics=list(topics) if topics is not None else None,
                     starting_at=start_ns,
                     ending_before=end_ns,
-                )
-        except LogError:
-            raise
-        except _READ_ERRORS as err:
-            raise _translate(err, self.path) from err
-
-    def iter_payloads(
-        self,
-        topics: Sequence[str],
-        start_ns: int | None = None,
-        end_ns: int | None = None,
-        checked: set[int] | None = None,
-    ) -> Iterator[tuple[str, RawMessage]]:
-        """Yield ``(message type, raw message)`` of ``topics`` in log-time order.
-
-        Takes the chunk fast path (:mod:`avlogs.io.chunks`) when the log allows it, else
-        the ``mcap`` reader; both give the same messages in the same order. ``checked``
-        carries the offsets of CRC-checked chunks between passes of one operation.
-        """
-        by_id = {t.channel_id: t.msgtype for t in self.summary.topics if t.topic in topics}
-        ids = frozenset(by_id)
-        if not can_fast_read(self.summary.chunks, ids):
-            for schema, channel, message in self.iter_raw(topics, start_ns, end_ns):
-                raw = RawMessage(channel.id, message.log_time, message.publish_time, message.data)
-                yield (schema.name if schema else by_id.get(channel.id, "")), raw
-            return
-        try:
-            for raw in iter_chunk_messages(
-                self.path, self.summary.chunks, ids, self.validate_crcs, start_ns, end_ns, checked
-            ):
-                yield by_id[raw.channel_id], raw
-        except LogError:
-            raise
-        except (*_READ_ERRORS, struct.error) as err:
-            raise _translate(err, self.path) from err
+                ),
+                self.path,
+            )
 
     def iter_messages(self, topics: Sequence[str] | None = None) -> Iterator[tuple[str, int, Any]]:
         """Yield ``(topic, log_time_ns, message object)`` for every message, decoded."""
@@ -360,27 +437,52 @@ class Flight:
             yield channel.topic, message.log_time, self._decode(message.data, schema.name)
 
     def _decode(self, data: bytes, typename: str) -> Any:
+        if typename not in typestore().types:
+            raise LogFormatError(
+                f"A message in {self.path} has type {typename!r}, which the ROS 2 (Humble)"
+                " typestore does not know; cannot decode it. Convert the log with"
+                " `avlogs import`."
+            )
         try:
             return deserialize(data, typename)
-        except Exception as err:  # rosbags raises plain exceptions on bad CDR
+        except SerdeError as err:  # rosbags' one error for CDR bytes that do not decode
             raise LogFormatError(
-                f"A {typename} message in {self.path} cannot be decoded"
-                f" ({type(err).__name__}: {err})."
+                f"A {typename} message in {self.path} cannot be decoded ({err}). The file is"
+                f" damaged; try `avlogs recover {self.path} --out FIXED.mcap`."
             ) from err
 
-    def read_poses(self, topic: str = s.TOPIC_POSE, checked: set[int] | None = None) -> PoseTrack:
+    def _decode_image(self, frame: Frame, scale: int, grey: bool) -> Frame:
+        try:
+            image = decode_image(frame.data, scale=scale, grey=grey)
+        except cv2.error as err:  # OpenCV refuses some bytes (e.g. none) instead of failing
+            raise LogFormatError(
+                f"Frame at log time {frame.log_time_ns} ns in {self.path} cannot be decoded"
+                f" ({len(frame.data)} bytes; OpenCV: {str(err).strip()}); expected JPEG or PNG."
+            ) from err
+        return replace(frame, image=image)
+
+    def read_poses(self, topic: str = s.TOPIC_POSE) -> PoseTrack:
         """Read every pose of ``topic`` (``PoseStamped``, or ``Odometry`` from imports).
 
         Raises:
-            LogFormatError: The stamps go backwards.
+            TopicNotFoundError: The log has no ``topic``.
+            LogFormatError: ``topic`` is of another type, or its stamps go backwards.
         """
+        return self._read_track(self._require_pose_topic(topic), None, None)
+
+    def _require_pose_topic(self, topic: str) -> TopicInfo:
         info = self.summary.topic(topic)
         if info is None:
             have = [t.topic for t in self.summary.topics]
             raise TopicNotFoundError(
                 f"Pose topic {topic!r} not in {self.path}; it has {have}. Pass --pose-topic."
             )
-        return self._read_track(topic, None, None, checked)
+        if info.msgtype not in POSE_TYPES:
+            raise LogFormatError(
+                f"Pose topic {topic!r} in {self.path} has type {info.msgtype!r}; expected one"
+                f" of {list(POSE_TYPES)}. Pass --pose-topic with a pose topic."
+            )
+        return info
 
     def iter_frames(
         self,
@@ -407,26 +509,31 @@ class Flight:
             pose_tolerance_ns: Largest time distance to a pose that is still used.
             prefetch_depth: Frames read ahead by a background thread while the current
                 one decodes (0: no thread). Order and content are the same either way.
+
+        Raises:
+            TopicNotFoundError: The log has no ``image_topic``.
+            LogFormatError: A topic of the wrong type; pose stamps that go backwards; a
+                damaged file (a chunk failing its CRC check, a record cut short, CDR or
+                image bytes that do not decode), raised where the damage is reached.
         """
         self.require_topic(image_topic, s.TYPE_COMPRESSED_IMAGE, "--image-topic")
-        checked: set[int] = set()  # chunks CRC-checked by the pose pass
         track = None
         if pose_topic is not None and self.summary.topic(pose_topic) is not None:
-            track = self.read_poses(pose_topic, checked)
+            track = self.read_poses(pose_topic)
         frames = (
             self._frame(index, message, track, pose_match, pose_tolerance_ns)
-            for index, (_, message) in enumerate(self.iter_payloads([image_topic], checked=checked))
+            for index, (_, _, message) in enumerate(self.iter_raw([image_topic]))
         )
         if not decode:
             yield from frames
             return
         for frame in prefetch(frames, prefetch_depth):
-            yield replace(frame, image=decode_image(frame.data, scale=scale, grey=grey))
+            yield self._decode_image(frame, scale, grey)
 
     def _frame(
         self,
         index: int,
-        message: RawMessage,
+        message: Message,
         track: PoseTrack | None,
         pose_match: PoseMatch,
         pose_tolerance_ns: int,
@@ -437,7 +544,7 @@ class Flight:
         pose, dt = (None, None)
         if track is not None:
             pose, dt = match_pose(track, stamp_ns, pose_match, pose_tolerance_ns)
-        return Frame(index, message.log_time_ns, stamp_ns, msg.data.tobytes(), None, pose, dt)
+        return Frame(index, message.log_time, stamp_ns, msg.data.tobytes(), None, pose, dt)
 
     def frame_at(
         self,
@@ -458,40 +565,34 @@ class Flight:
 
         Raises:
             LogError: No frame has that log time.
+            LogFormatError: As for :meth:`iter_frames`.
         """
         self.require_topic(image_topic, s.TYPE_COMPRESSED_IMAGE, "--image-topic")
-        for _, message in self.iter_payloads([image_topic], log_time_ns, log_time_ns + 1):
+        for _, _, message in self.iter_raw([image_topic], log_time_ns, log_time_ns + 1):
             track = None
             if pose_topic is not None and self.summary.topic(pose_topic) is not None:
-                track = self._poses_near(pose_topic, log_time_ns, pose_tolerance_ns)
+                info = self._require_pose_topic(pose_topic)
+                track = self._poses_near(info, log_time_ns, pose_tolerance_ns)
             frame = self._frame(-1, message, track, pose_match, pose_tolerance_ns)
-            if not decode:
-                return frame
-            return replace(frame, image=decode_image(frame.data, scale=scale, grey=grey))
+            return self._decode_image(frame, scale, grey) if decode else frame
         raise LogError(
             f"No frame on {image_topic!r} in {self.path} has log time {log_time_ns} ns; the"
             f" log spans {self.summary.start_ns}..{self.summary.end_ns} ns."
         )
 
-    def _poses_near(self, topic: str, t_ns: int, tol_ns: int) -> PoseTrack:
+    def _poses_near(self, info: TopicInfo, t_ns: int, tol_ns: int) -> PoseTrack:
         # Poses logged around t; their header stamps are then matched as usual.
-        return self._read_track(topic, t_ns - 2 * tol_ns, t_ns + 2 * tol_ns + 1)
+        return self._read_track(info, t_ns - 2 * tol_ns, t_ns + 2 * tol_ns + 1)
 
-    def _read_track(
-        self,
-        topic: str,
-        start_ns: int | None,
-        end_ns: int | None,
-        checked: set[int] | None = None,
-    ) -> PoseTrack:
+    def _read_track(self, info: TopicInfo, start_ns: int | None, end_ns: int | None) -> PoseTrack:
         stamps: list[int] = []
         positions: list[tuple[float, float, float]] = []
         quats: list[tuple[float, float, float, float]] = []
-        for typename, message in self.iter_payloads([topic], start_ns, end_ns, checked):
-            msg = self._decode(message.data, typename or s.TYPE_POSE_STAMPED)
+        for _, _, message in self.iter_raw([info.topic], start_ns, end_ns):
+            msg = self._decode(message.data, info.msgtype)
             # PoseStamped has .pose.position; nav_msgs/Odometry has .pose.pose.position.
             p = msg.pose.pose if hasattr(msg.pose, "pose") else msg.pose
             stamps.append(ns_from_stamp(msg.header.stamp))
             positions.append((p.position.x, p.position.y, p.position.z))
             quats.append((p.orientation.x, p.orientation.y, p.orientation.z, p.orientation.w))
-        return PoseTrack.build(stamps, positions, quats, topic=topic, source=str(self.path))
+        return PoseTrack.build(stamps, positions, quats, topic=info.topic, source=str(self.path))

@@ -8,17 +8,25 @@ CRC holds, skips a chunk that fails its CRC, stops at the first record that runs
 the end of the file, and rewrites what it found as a new file (atomically) with a
 summary and indexes. The report says how many messages were kept per topic and where
 the damage starts.
+
+The file is streamed: one record is in memory at a time (a chunk: 1 MiB by default),
+records that are not kept are skipped with a seek, and messages whose channel is not
+known yet wait in a temporary file beside the output once they outgrow a few MB. So
+memory stays flat however long the log is.
 """
 
 from __future__ import annotations
 
 import os
 import struct
+import tempfile
 from collections import Counter
 from dataclasses import dataclass, field
 from io import BytesIO
 from pathlib import Path
+from typing import IO, Final
 
+import zstandard
 from mcap.data_stream import ReadDataStream
 from mcap.exceptions import McapError
 from mcap.opcode import Opcode
@@ -34,6 +42,28 @@ __all__ = ["RecoverReport", "recover"]
 
 _REC = struct.Struct("<BQ")
 _CHUNK_KINDS: dict[type, str] = {Schema: "schema", Channel: "channel", Message: "message"}
+
+#: What parsing a damaged record raises: mcap's errors (``EndOfFile`` for a field cut
+#: short), a failed CRC and bad UTF-8 (both ``ValueError``), a length too large for any
+#: buffer (``OverflowError``), ``struct.error``; and for compressed chunks zstandard's
+#: error and lz4's bare ``RuntimeError``.
+_PARSE_ERRORS: Final = (
+    McapError,
+    ValueError,
+    OverflowError,
+    struct.error,
+    zstandard.ZstdError,
+    RuntimeError,
+)
+
+#: Records whose body is parsed; every other record is skipped without reading it.
+_PARSED: Final = frozenset(
+    {Opcode.HEADER, Opcode.SCHEMA, Opcode.CHANNEL, Opcode.MESSAGE, Opcode.METADATA, Opcode.CHUNK}
+)
+
+#: Messages waiting for their channel stay in memory up to this size, then go to disk.
+_ORPHAN_SPOOL_BYTES: Final = 8 * 2**20
+_ORPHAN = struct.Struct("<HIQQQ")  # channel id, sequence, log time, publish time, data size
 
 
 @dataclass(frozen=True, slots=True)
@@ -72,8 +102,8 @@ class RecoverReport:
         return sum(self.messages.values())
 
 
-def _stream(data: bytes | memoryview) -> ReadDataStream:
-    return ReadDataStream(BytesIO(bytes(data)))
+def _stream(data: bytes) -> ReadDataStream:
+    return ReadDataStream(BytesIO(data))
 
 
 class _Rewriter:
@@ -94,7 +124,12 @@ class _Rewriter:
         self.schema_ids: dict[int, int] = {}
         self.channel_ids: dict[int, int] = {}
         self.counts: Counter[str] = Counter()
-        self.orphans: list[Message] = []  # messages whose channel is not known yet
+        # Messages whose channel is not known yet, in file order (see adopt_orphans).
+        self.orphans = tempfile.SpooledTemporaryFile(  # noqa: SIM115 - closed in abort()
+            max_size=_ORPHAN_SPOOL_BYTES, dir=str(out.parent), prefix=f".{out.name}.orphans."
+        )
+        self.orphan_count = 0
+        self.done = False
 
     def schema(self, rec: Schema) -> None:
         self.schemas.setdefault(rec.id, rec)
@@ -120,10 +155,19 @@ class _Rewriter:
         self.channel_ids[old] = new
         return new
 
-    def message(self, rec: Message) -> bool:
+    def message(self, rec: Message) -> None:
+        if not self._write(rec):
+            self.orphans.write(
+                _ORPHAN.pack(
+                    rec.channel_id, rec.sequence, rec.log_time, rec.publish_time, len(rec.data)
+                )
+            )
+            self.orphans.write(rec.data)
+            self.orphan_count += 1
+
+    def _write(self, rec: Message) -> bool:
         cid = self._channel_id(rec.channel_id)
         if cid is None:
-            self.orphans.append(rec)
             return False
         self.writer.add_message(cid, rec.log_time, rec.data, rec.publish_time, rec.sequence)
         self.counts[self.channels[rec.channel_id].topic] += 1
@@ -134,11 +178,18 @@ class _Rewriter:
 
     def adopt_orphans(self) -> int:
         """Write the messages whose channel turned up later; return how many stay lost."""
-        orphans, self.orphans = self.orphans, []
-        for rec in orphans:
-            self.message(rec)
-        lost = len(self.orphans)
-        self.orphans = []
+        lost = 0
+        self.orphans.seek(0)
+        for _ in range(self.orphan_count):
+            channel_id, sequence, log_time, publish_time, size = _ORPHAN.unpack(
+                self.orphans.read(_ORPHAN.size)
+            )
+            data = self.orphans.read(size)
+            rec = Message(channel_id, log_time, data, publish_time, sequence)
+            if not self._write(rec):
+                lost += 1
+        self.orphans.close()
+        self.orphan_count = 0
         return lost
 
     def finish(self) -> None:
@@ -147,10 +198,14 @@ class _Rewriter:
         os.fsync(self.file.fileno())
         self.file.close()
         os.replace(self.partial, self.out)
+        self.done = True
 
     def abort(self) -> None:
+        """Close and remove what was written; a no-op after :meth:`finish`."""
+        self.orphans.close()
         self.file.close()
-        self.partial.unlink(missing_ok=True)
+        if not self.done:
+            self.partial.unlink(missing_ok=True)
 
 
 def recover(
@@ -158,39 +213,81 @@ def recover(
 ) -> RecoverReport:
     """Salvage every complete, intact chunk of ``source`` into a valid file at ``out``.
 
+    ``out`` appears only when complete (written as ``out.partial``, then renamed); on
+    any error ``out`` is untouched and no ``.partial`` is left beside it.
+
     Raises:
-        LogError: ``source`` cannot be read, or ``out`` is ``source``.
+        LogError: ``source`` cannot be read, ``out`` cannot be written, or ``out`` is
+            ``source``.
         LogFormatError: ``source`` is not MCAP, or holds no message at all.
     """
     src, dst = Path(source), Path(out)
     if src.resolve() == dst.resolve():
         raise LogError(f"--out must differ from the damaged file {src}; choose a new path.")
     try:
-        with open(src, "rb") as f:
-            size = os.fstat(f.fileno()).st_size
-            if size < len(s.MCAP_MAGIC) or f.read(len(s.MCAP_MAGIC)) != s.MCAP_MAGIC:
-                raise LogFormatError(
-                    f"{src} is not an MCAP file (no MCAP magic at its start); nothing to recover."
-                )
-            f.seek(0)
-            data = f.read()  # one pass; logs are read whole (chunks are copied out anyway)
+        f = open(src, "rb")  # noqa: SIM115 - closed below, after the walk
     except FileNotFoundError as err:
         raise LogError(f"{src} does not exist. Check the path.") from err
     except OSError as err:
         raise LogError(f"Cannot read {src}: {err.strerror}.") from err
-    return _walk(src, dst, memoryview(data), size, validate_crcs)
+    with f:
+        try:
+            size = os.fstat(f.fileno()).st_size
+            magic = f.read(len(s.MCAP_MAGIC))
+        except OSError as err:
+            raise LogError(f"Cannot read {src}: {err.strerror}.") from err
+        if size < len(s.MCAP_MAGIC) or magic != s.MCAP_MAGIC:
+            raise LogFormatError(
+                f"{src} is not an MCAP file (no MCAP magic at its start); nothing to recover."
+            )
+        return _walk(src, dst, f, size, validate_crcs)
 
 
-def _definitions(chunk_body: memoryview) -> list[Schema | Channel]:
+def _definitions(chunk_body: bytes) -> list[Schema | Channel]:
     """Schema and channel records of a chunk, read without its CRC (best effort)."""
     try:
         records = breakup_chunk(Chunk.read(_stream(chunk_body)), validate_crc=False)
-    except (McapError, ValueError, EOFError, OverflowError, struct.error):
+    except _PARSE_ERRORS:
         return []
     return [r for r in records if isinstance(r, Schema | Channel)]
 
 
-def _walk(src: Path, dst: Path, buf: memoryview, size: int, validate_crcs: bool) -> RecoverReport:
+def _parse(op: int, body: bytes, length: int) -> Header | Schema | Channel | Message | Metadata:
+    """Parse the body of a record of kind ``op`` (one of :data:`_PARSED` but CHUNK)."""
+    rec: Header | Schema | Channel | Message | Metadata  # mcap's read() is untyped
+    if op == Opcode.HEADER:
+        rec = Header.read(_stream(body))
+    elif op == Opcode.SCHEMA:
+        rec = Schema.read(_stream(body))
+    elif op == Opcode.CHANNEL:
+        rec = Channel.read(_stream(body))
+    elif op == Opcode.MESSAGE:
+        rec = Message.read(_stream(body), length)
+    else:
+        rec = Metadata.read(_stream(body))
+    return rec
+
+
+def _walk(src: Path, dst: Path, f: IO[bytes], size: int, validate_crcs: bool) -> RecoverReport:
+    """Walk the records of ``f`` (positioned after the magic) and rewrite what holds."""
+    rewriters: list[_Rewriter] = []
+    try:
+        return _walk_records(src, dst, f, size, validate_crcs, rewriters)
+    except OSError as err:
+        raise LogError(f"Cannot recover {src} into {dst}: {err.strerror or err}.") from err
+    finally:
+        for rw in rewriters:
+            rw.abort()  # no-op once finished; else nothing is left under dst or beside it
+
+
+def _walk_records(
+    src: Path,
+    dst: Path,
+    f: IO[bytes],
+    size: int,
+    validate_crcs: bool,
+    rewriters: list[_Rewriter],
+) -> RecoverReport:
     pos = len(s.MCAP_MAGIC)
     header: Header | None = None
     damage_offset: int | None = None
@@ -202,6 +299,14 @@ def _walk(src: Path, dst: Path, buf: memoryview, size: int, validate_crcs: bool)
     pending: list[tuple[str, object]] = []  # records before the header is known
     rw: _Rewriter | None = None
 
+    def start(header: Header | None) -> _Rewriter:
+        rw = _Rewriter(dst, header)
+        rewriters.append(rw)
+        for kind, rec in pending:
+            getattr(rw, kind)(rec)
+        pending.clear()
+        return rw
+
     def sink(kind: str, rec: object) -> None:
         nonlocal rw
         if rw is None:
@@ -209,71 +314,66 @@ def _walk(src: Path, dst: Path, buf: memoryview, size: int, validate_crcs: bool)
             return
         getattr(rw, kind)(rec)
 
-    try:
-        while True:
-            if pos + _REC.size > size:
-                if not complete:
-                    damage_offset, damage = pos, "the file ends inside a record header"
+    while True:
+        head = f.read(_REC.size) if pos + _REC.size <= size else b""
+        if len(head) < _REC.size:
+            if not complete:
+                damage_offset, damage = pos, "the file ends inside a record header"
+            break
+        op, length = _REC.unpack(head)
+        body_start = pos + _REC.size
+        wanted = op in _PARSED and not (in_summary and op not in (Opcode.SCHEMA, Opcode.CHANNEL))
+        body = f.read(length) if wanted and body_start + length <= size else b""
+        if body_start + length > size or (wanted and len(body) < length):
+            damage_offset = pos
+            damage = (
+                f"a record (opcode {op:#04x}) of {length} bytes runs past the end of the"
+                f" file ({size - body_start} bytes left)"
+            )
+            break
+        if not wanted:
+            f.seek(body_start + length)
+        if op == Opcode.CHUNK and wanted:
+            try:
+                records = breakup_chunk(Chunk.read(_stream(body)), validate_crc=validate_crcs)
+            except _PARSE_ERRORS as err:
+                dropped += 1
+                if damage_offset is None:
+                    damage_offset, damage = pos, f"a chunk failed to decode ({err})"
+                # Its schema and channel records may still be sound: later chunks need them.
+                for d in _definitions(body):
+                    sink("schema" if isinstance(d, Schema) else "channel", d)
+            else:
+                kept += 1
+                for r in records:
+                    what = _CHUNK_KINDS.get(type(r))
+                    if what:
+                        sink(what, r)
+        elif wanted:
+            try:
+                rec = _parse(op, body, length)
+            except _PARSE_ERRORS as err:
+                damage_offset, damage = pos, f"a record could not be parsed ({err})"
                 break
-            op, length = _REC.unpack_from(buf, pos)
-            body_start = pos + _REC.size
-            if body_start + length > size:
-                damage_offset = pos
-                damage = (
-                    f"a record (opcode {op:#04x}) of {length} bytes runs past the end of the"
-                    f" file ({size - body_start} bytes left)"
-                )
-                break
-            body = buf[body_start : body_start + length]
-            if op == Opcode.HEADER:
-                header = Header.read(_stream(body))
-                rw = _Rewriter(dst, header)
-                for kind, rec in pending:
-                    getattr(rw, kind)(rec)
-                pending.clear()
-            elif op == Opcode.SCHEMA:
-                sink("schema", Schema.read(_stream(body)))
-            elif op == Opcode.CHANNEL:
-                sink("channel", Channel.read(_stream(body)))
-            elif in_summary:
-                pass
-            elif op == Opcode.MESSAGE:
-                sink("message", Message.read(_stream(body), length))
-            elif op == Opcode.METADATA:
-                rec = Metadata.read(_stream(body))
+            if isinstance(rec, Header):
+                if rw is None:  # a second header is damage: the first one stands
+                    header = rec
+                    rw = start(header)
+            elif isinstance(rec, Metadata):
                 metadata.append(rec.name)
                 sink("metadata", rec)
-            elif op == Opcode.CHUNK:
-                try:
-                    records = breakup_chunk(Chunk.read(_stream(body)), validate_crc=validate_crcs)
-                except (McapError, ValueError, EOFError, OverflowError, struct.error) as err:
-                    dropped += 1
-                    if damage_offset is None:
-                        damage_offset, damage = pos, f"a chunk failed to decode ({err})"
-                    # Its schema and channel records may still be sound: later chunks need them.
-                    for d in _definitions(body):
-                        sink("schema" if isinstance(d, Schema) else "channel", d)
-                else:
-                    kept += 1
-                    for r in records:
-                        what = _CHUNK_KINDS.get(type(r))
-                        if what:
-                            sink(what, r)
-            elif op == Opcode.DATA_END:
-                complete = True  # the summary follows: only its definitions are read
-                in_summary = True
-            elif op == Opcode.FOOTER:
-                break
-            pos = body_start + length
-    except (McapError, ValueError, EOFError, OverflowError, struct.error) as err:
-        damage_offset, damage = pos, f"a record could not be parsed ({err})"
+            else:
+                sink(_CHUNK_KINDS[type(rec)], rec)
+        elif op == Opcode.DATA_END:
+            complete = True  # the summary follows: only its definitions are read
+            in_summary = True
+        elif op == Opcode.FOOTER:
+            break
+        pos = body_start + length
     if rw is None:
-        rw = _Rewriter(dst, header)
-        for kind, rec in pending:
-            getattr(rw, kind)(rec)
+        rw = start(header)
     lost = rw.adopt_orphans()
     if not rw.counts:
-        rw.abort()
         where = f" (damage at byte {damage_offset}: {damage})" if damage_offset is not None else ""
         raise LogFormatError(
             f"{src} holds no complete message to recover{where}; its first chunk is cut or damaged."
@@ -281,7 +381,6 @@ def _walk(src: Path, dst: Path, buf: memoryview, size: int, validate_crcs: bool)
     try:
         rw.finish()
     except OSError as err:
-        rw.abort()
         raise LogError(f"Cannot write {dst}: {err.strerror}.") from err
     return RecoverReport(
         source=src,

@@ -154,8 +154,8 @@ def build_view_index(
             f"Snap tolerance must be in (0, 0.5] of the spacing, got {tolerance}; 0.5 snaps"
             " every pose in the plane to its nearest cell."
         )
-    grid = _grid_of(flight)
-    assert flight.meta is not None
+    grid = _grid_of(flight)  # raises ReplayError for a flight without metadata
+    assert flight.meta is not None  # internal: checked by _grid_of; narrows the type only
     o = np.asarray(grid.origin_m)
     u = np.asarray(grid.u_axis) / np.linalg.norm(grid.u_axis)
     v = np.asarray(grid.v_axis) / np.linalg.norm(grid.v_axis)

@@ -2,12 +2,14 @@
 
 from __future__ import annotations
 
+import io
 import json
 import os
 import signal
 import subprocess
 import sys
 import time
+from dataclasses import replace
 from io import BytesIO
 from pathlib import Path
 
@@ -20,6 +22,7 @@ from mcap.stream_reader import breakup_chunk
 from avlogs.cli.main import main
 from avlogs.errors import LogError, LogFormatError, LogTruncatedError
 from avlogs.io import open_flight, partial_path, schema
+from avlogs.io import recover as recover_module
 from avlogs.io.recover import recover
 
 
@@ -135,3 +138,58 @@ def test_recover_errors(tmp_path, make_flight):
     with pytest.raises(LogFormatError, match=r"holds no complete message to recover"):
         recover(head, tmp_path / "o.mcap")
     assert not (tmp_path / "o.mcap").exists()
+    assert not partial_path(tmp_path / "o.mcap").exists()
+    with pytest.raises(LogError, match=r"Cannot recover .* into .*missing/o\.mcap: No such file"):
+        recover(wf.path, tmp_path / "missing" / "o.mcap")
+
+
+def test_recover_streams_the_file(make_flight, tmp_path, monkeypatch):
+    """No read is larger than one record: the log is never held whole."""
+    wf = make_flight(n=150)  # ~3.5 MB in 256 KiB chunks
+    data = wf.path.read_bytes()
+    cut = int(len(data) * 0.8)
+    broken = tmp_path / "broken.mcap"
+    broken.write_bytes(data[:cut])
+    reads: list[int] = []
+
+    class Tracked(io.FileIO):
+        def read(self, size: int = -1, /) -> bytes:
+            out = super().read(size)
+            reads.append(len(out))
+            return out
+
+    monkeypatch.setattr(
+        recover_module, "open", lambda path, mode: Tracked(path, mode), raising=False
+    )
+    report = recover(broken, tmp_path / "fixed.mcap")
+    assert report.messages == complete_chunk_counts(wf.path, cut)
+    assert reads and max(reads) <= 256 * 1024 + 64 * 1024  # a chunk, one frame over at most
+    assert sum(reads) <= cut  # each byte at most once
+
+
+def test_messages_before_their_channel_wait_on_disk(make_flight, tmp_path, monkeypatch):
+    """The first chunk's channel records are lost; the summary's arrive last. With the
+    orphan buffer spilled to disk the output is the same as held in memory."""
+    wf = make_flight(n=40)
+    with open(wf.path, "rb") as f:
+        first = make_reader(f).get_summary().chunk_indexes[0].chunk_start_offset
+    data = bytearray(wf.path.read_bytes())
+    # The chunk's compression-name length (after opcode, length, start, end, size, CRC):
+    # garbage there, and neither the chunk nor its definitions parse.
+    data[first + 9 + 8 + 8 + 8 + 4 : first + 9 + 8 + 8 + 8 + 4 + 4] = b"\xff\xff\xff\x7f"
+    bad = tmp_path / "bad.mcap"
+    bad.write_bytes(bytes(data))
+    in_memory = recover(bad, tmp_path / "a.mcap")
+    monkeypatch.setattr(recover_module, "_ORPHAN_SPOOL_BYTES", 1024)
+    on_disk = recover(bad, tmp_path / "b.mcap")
+    assert in_memory.chunks_dropped == 1 and in_memory.lost_messages == 0
+    assert in_memory.message_count > 0
+    assert replace(on_disk, out=in_memory.out) == in_memory
+    assert (tmp_path / "a.mcap").read_bytes() == (tmp_path / "b.mcap").read_bytes()
+    # Nothing left beside the outputs (no .partial, no spilled orphans).
+    assert sorted(p.name for p in tmp_path.iterdir()) == [
+        "a.mcap",
+        "b.mcap",
+        "bad.mcap",
+        "flight.mcap",
+    ]
