@@ -13,30 +13,29 @@ libraries are called, and nowhere else: any other exception is a bug and keeps i
 
 from __future__ import annotations
 
-import contextlib
-import io
 import os
-import struct
 from collections.abc import Iterator, Sequence
 from dataclasses import dataclass, field, replace
 from pathlib import Path
-from typing import Any, Final, TypeVar
+from typing import Any, Final
 
 import cv2
 import numpy as np
 import numpy.typing as npt
-import zstandard
-from mcap.exceptions import McapError, RecordLengthLimitExceeded
-from mcap.reader import SeekingReader
 from mcap.records import Channel, Message, Schema
-from mcap.stream_reader import CRCValidationError
-from mcap.summary import Summary
 from rosbags.serde import SerdeError
 
-from avlogs.errors import LogError, LogFormatError, LogTruncatedError, TopicNotFoundError
+from avlogs.errors import LogError, LogFormatError, TopicNotFoundError
 from avlogs.io import schema as s
 from avlogs.io.codec import deserialize, typestore
 from avlogs.io.images import decode_image
+from avlogs.io.mcapfile import (
+    check_file,
+    check_summary,
+    guarded,
+    mcap_errors,
+    open_reader,
+)
 from avlogs.io.messages import ns_from_stamp
 from avlogs.io.poses import DEFAULT_POSE_TOLERANCE_NS, PoseMatch, PoseTrack, match_pose
 from avlogs.io.prefetch import prefetch
@@ -52,32 +51,9 @@ from avlogs.types import (
 
 __all__ = ["Flight", "FlightSummary", "Frame", "TopicInfo", "meta_from_record", "open_flight"]
 
-T = TypeVar("T")
 
 #: Pose topic types :meth:`Flight.read_poses` reads (``Odometry`` comes from imports).
 POSE_TYPES: Final = (s.TYPE_POSE_STAMPED, "nav_msgs/msg/Odometry")
-
-#: Smallest complete MCAP file: magic, footer record (opcode, length, 20 bytes), magic.
-_MIN_MCAP_BYTES: Final = 2 * len(s.MCAP_MAGIC) + 1 + 8 + 20
-
-#: What ``mcap``'s reader raises on bytes that are not valid MCAP: its own errors
-#: (``EndOfFile``, ``InvalidMagic``, ``RecordLengthLimitExceeded``, ...), a chunk whose
-#: CRC fails, a record cut short inside a field (``struct.error``), a string field that
-#: is not UTF-8, a record length inside a chunk too large for any buffer
-#: (``OverflowError``), an id the summary does not define (``KeyError`` from its look-ups
-#: of channels and schemas), and a compressed chunk that does not decompress (``lz4``
-#: reports a bare ``RuntimeError``). Caught around calls into ``mcap`` only.
-_MCAP_DAMAGE: Final = (
-    McapError,
-    CRCValidationError,
-    struct.error,
-    UnicodeDecodeError,
-    OverflowError,
-    KeyError,
-    zstandard.ZstdError,
-    RuntimeError,
-)
-
 
 @dataclass(frozen=True, slots=True)
 class TopicInfo:
@@ -179,123 +155,6 @@ def meta_from_record(record: dict[str, str], path: Path | str = "") -> FlightMet
         ) from err
 
 
-def _check_file(path: Path) -> int:
-    """Check that ``path`` looks like a complete MCAP file; return its size."""
-    try:
-        size = path.stat().st_size
-        with open(path, "rb") as f:
-            head = f.read(len(s.MCAP_MAGIC))
-            f.seek(max(0, size - len(s.MCAP_MAGIC)))
-            tail = f.read(len(s.MCAP_MAGIC))
-    except FileNotFoundError as err:
-        raise LogError(f"Flight log {path} does not exist. Check the path.") from err
-    except IsADirectoryError as err:
-        raise LogFormatError(
-            f"{path} is a directory, not a flight log; pass an .mcap file"
-            " (for a ROS 2 bag folder use `avlogs import`)."
-        ) from err
-    except OSError as err:
-        raise LogError(f"Cannot read {path}: {err.strerror}.") from err
-    if size == 0:
-        raise LogFormatError(f"{path} is empty (0 bytes); expected an MCAP flight log.")
-    if head != s.MCAP_MAGIC:
-        raise LogFormatError(
-            f"{path} is not an MCAP file (starts with {head[:8]!r}, expected the MCAP magic"
-            f" {s.MCAP_MAGIC!r}). Pass an .mcap flight log."
-        )
-    if size < _MIN_MCAP_BYTES or tail != s.MCAP_MAGIC:
-        raise LogTruncatedError(
-            f"{path} looks truncated: it starts as MCAP but has no footer ({size} bytes, ends"
-            f" with {tail!r}). Salvage its complete chunks with"
-            f" `avlogs recover {path} --out FIXED.mcap`."
-        )
-    return size
-
-
-class _LogFile(io.BufferedReader):
-    """A log opened for ``mcap``, whose reads and seeks stop at the end of the file.
-
-    Lengths and offsets in a damaged file can be anything up to 2**64; passed to the OS
-    as they are, they fail far from the damage (``MemoryError`` allocating a read buffer,
-    ``OverflowError``, ``OSError`` seeking). Clamped to the file, they run into its end,
-    which ``mcap`` reports as damage (``EndOfFile``, ``struct.error``).
-    """
-
-    def __init__(self, path: Path) -> None:
-        super().__init__(io.FileIO(path, "rb"))
-        self._size = os.fstat(self.fileno()).st_size
-
-    def read(self, size: int | None = -1, /) -> bytes:
-        if size is None or size < 0 or size > self._size:
-            size = self._size
-        return super().read(size)
-
-    def seek(self, offset: int, whence: int = os.SEEK_SET, /) -> int:
-        if whence == os.SEEK_CUR:
-            offset, whence = self.tell() + offset, os.SEEK_SET
-        elif whence == os.SEEK_END:
-            offset, whence = self._size + offset, os.SEEK_SET
-        return super().seek(min(max(offset, 0), self._size), whence)
-
-
-def _open_reader(path: Path, validate_crcs: bool) -> tuple[_LogFile, SeekingReader]:
-    """Open ``path`` and an ``mcap`` reader on it (which checks the magic)."""
-    try:
-        f = _LogFile(path)
-    except OSError as err:
-        raise LogError(f"Cannot read {path}: {err.strerror}.") from err
-    try:
-        with _mcap_errors(path):
-            return f, SeekingReader(f, validate_crcs=validate_crcs)
-    except BaseException:
-        f.close()
-        raise
-
-
-def _translate(err: Exception, path: Path) -> LogError:
-    if isinstance(err, OSError):
-        return LogError(f"Cannot read {path}: {err.strerror or err}.")
-    if isinstance(err, RecordLengthLimitExceeded):
-        return LogTruncatedError(
-            f"{path} looks truncated or corrupt ({type(err).__name__}: {err}). Salvage it with"
-            f" `avlogs recover {path} --out FIXED.mcap`."
-        )
-    if isinstance(err, CRCValidationError):
-        return LogFormatError(
-            f"{path}: a chunk fails its CRC check ({err}). The file is corrupt; try"
-            f" `avlogs recover {path} --out FIXED.mcap`, which keeps the intact chunks."
-        )
-    return LogFormatError(
-        f"{path} is a damaged MCAP file ({type(err).__name__}: {err}). Try"
-        f" `avlogs recover {path} --out FIXED.mcap`."
-    )
-
-
-@contextlib.contextmanager
-def _mcap_errors(path: Path) -> Iterator[None]:
-    """Translate what ``mcap`` raises on a damaged file (or a failing disk) in the block."""
-    try:
-        yield
-    except (*_MCAP_DAMAGE, OSError) as err:
-        raise _translate(err, path) from err
-
-
-def _guarded(items: Iterator[T], path: Path) -> Iterator[T]:
-    """Yield from ``mcap``'s iterator ``items``, translating what it raises on damage.
-
-    Only the step into ``mcap`` (``next``) is guarded: an exception raised by whoever
-    consumes the items is not caught here.
-    """
-    while True:
-        try:
-            item = next(items)
-        except StopIteration:
-            return
-        except (*_MCAP_DAMAGE, OSError) as err:
-            raise _translate(err, path) from err
-        yield item
-
-
 def open_flight(path: str | os.PathLike[str], *, validate_crcs: bool = True) -> Flight:
     """Open a flight log and read its summary and metadata (nothing else).
 
@@ -306,9 +165,9 @@ def open_flight(path: str | os.PathLike[str], *, validate_crcs: bool = True) -> 
         LogTruncatedError: An MCAP file that ends early.
     """
     p = Path(path)
-    size = _check_file(p)
-    f, reader = _open_reader(p, validate_crcs)
-    with f, _mcap_errors(p):
+    size = check_file(p)
+    f, reader = open_reader(p, validate_crcs)
+    with f, mcap_errors(p):
         header = reader.get_header()
         summary = reader.get_summary()
         records = list(reader.iter_metadata()) if summary is not None else []
@@ -317,7 +176,7 @@ def open_flight(path: str | os.PathLike[str], *, validate_crcs: bool = True) -> 
             f"{p} has no summary section, so it cannot be read by index. Rewrite it"
             f" with `avlogs recover {p} --out FIXED.mcap`."
         )
-    _check_summary(p, summary, size)
+    check_summary(p, summary, size)
     metadata = {rec.name: dict(rec.metadata) for rec in records}
     counts = summary.statistics.channel_message_counts if summary.statistics else {}
     topics = []
@@ -340,33 +199,6 @@ def open_flight(path: str | os.PathLike[str], *, validate_crcs: bool = True) -> 
     record = metadata.get(s.METADATA_NAME)
     meta = meta_from_record(record, p) if record is not None else None
     return Flight(path=p, summary=flight_summary, meta=meta, validate_crcs=validate_crcs)
-
-
-def _check_summary(path: Path, summary: Summary, size: int) -> None:
-    """Refuse a summary whose chunk index points outside the file or at unknown ids."""
-    for channel in summary.channels.values():
-        if channel.schema_id and channel.schema_id not in summary.schemas:
-            raise LogFormatError(
-                f"{path}: channel {channel.id} ({channel.topic!r}) names schema"
-                f" {channel.schema_id}, which the summary does not define (it has"
-                f" {sorted(summary.schemas)}). The summary is damaged; rewrite the file with"
-                f" `avlogs recover {path} --out FIXED.mcap`."
-            )
-    for ci in summary.chunk_indexes:
-        end = ci.chunk_start_offset + ci.chunk_length
-        if ci.chunk_start_offset < len(s.MCAP_MAGIC) or end > size:
-            raise LogFormatError(
-                f"{path}: its chunk index points at bytes {ci.chunk_start_offset}..{end}, outside"
-                f" the file ({size} bytes). The summary is damaged; rewrite the file with"
-                f" `avlogs recover {path} --out FIXED.mcap`."
-            )
-        unknown = sorted(set(ci.message_index_offsets) - set(summary.channels))
-        if unknown:
-            raise LogFormatError(
-                f"{path}: its chunk index names channels {unknown} that the summary does not"
-                f" define (it has {sorted(summary.channels)}). The summary is damaged; rewrite"
-                f" the file with `avlogs recover {path} --out FIXED.mcap`."
-            )
 
 
 @dataclass(frozen=True, slots=True)
@@ -416,9 +248,9 @@ class Flight:
             LogFormatError: The file is damaged (a chunk fails its CRC check, a record is
                 cut short, ...).
         """
-        f, reader = _open_reader(self.path, self.validate_crcs)
+        f, reader = open_reader(self.path, self.validate_crcs)
         with f:
-            yield from _guarded(
+            yield from guarded(
                 reader.iter_messages(
                     topics=list(topics) if topics is not None else None,
                     starting_at=start_ns,
