@@ -184,16 +184,13 @@ class EpisodeLog:
 
     @property
     def cell_px(self) -> tuple[float, float] | None:
-        """Image shift of one lattice cell (x, y) in pixels, or None without a grid.
-
-        Both axes use fx, as the replay engine's lattice rounding does today (a y move
-        really shifts the image by fy·Δy/Z; engine and viewer change together).
-        """
+        """Image shift of one lattice cell along image x and y in pixels (fx·spacing/Z,
+        fy·spacing/Z, as the replay engine rounds moves), or None without a grid."""
         grid = self.meta.grid
         if grid is None:
             return None
-        shift = grid.cell_shift_px(self.meta.camera.fx_px)
-        return (shift, shift)
+        cam = self.meta.camera
+        return (grid.cell_shift_px(cam.fx_px), grid.cell_shift_px(cam.fy_px))
 
 
 def episode_meta_extra(

@@ -22,6 +22,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from avlogs.errors import ReplayError
+from avlogs.replay.lattice import cells_of_move
 
 __all__ = [
     "ActiveConfig",
@@ -62,7 +63,8 @@ class Observation:
         regions: ``(K, 3)`` salient regions ``(x_px, y_px, strength)`` of the view.
         centre_px: Image centre ``Ic`` (the principal point).
         step_px: One step in image pixels (10 in the paper).
-        cell_px: Image shift between neighbouring cells, in pixels.
+        cell_px: Image shift between neighbouring cells along image x and y, in pixels
+            (``fx · spacing / Z``, ``fy · spacing / Z``).
     """
 
     step: int
@@ -72,11 +74,16 @@ class Observation:
     regions: NDArray[np.float64]
     centre_px: tuple[float, float]
     step_px: float
-    cell_px: float
+    cell_px: tuple[float, float]
 
 
 class Controller(Protocol):
-    """Observation in, move (or stop) out."""
+    """Observation in, move (or stop) out.
+
+    A controller may also set ``stops_at_threshold = False`` (default True) to be asked
+    for its move even when the belief already reaches the threshold; it then decides by
+    returning ``None`` (the oracle, which decides at its goal).
+    """
 
     name: str
 
@@ -153,7 +160,7 @@ class ActiveController:
     def act(self, obs: Observation) -> Move | None:
         cfg = self.config
         cx, cy = obs.centre_px
-        px, py = obs.cell[0] * obs.cell_px, obs.cell[1] * obs.cell_px
+        px, py = obs.cell[0] * obs.cell_px[0], obs.cell[1] * obs.cell_px[1]
         for x, y, _ in obs.regions:
             tx, ty = px + (x - cx), py + (y - cy)  # target on the lattice plane
             if cfg.inhibition_of_return and any(
@@ -197,8 +204,13 @@ class RandomController:
 
 @dataclass
 class OracleController:
-    """Moves to the view with the highest true-class probability reachable within the
-    budget (uses the ground truth: an upper bound, not a method).
+    """Goes to the view with the highest true-class probability reachable within the
+    budget, and decides there (uses the ground truth: an upper bound, not a method).
+
+    It does not stop at the threshold on its way (``stops_at_threshold = False``): a
+    confident wrong view at the start does not end its episode. Reachable: at most
+    ``budget`` moves of ``max_steps_per_move`` steps per axis, each turned into cells as
+    the engine does; ties go to the nearest cell (then the smallest).
 
     Attributes:
         true_probability: Cell → probability of the true class at that view.
@@ -209,29 +221,30 @@ class OracleController:
     budget: int
     max_steps_per_move: int = 10
     name: str = "oracle"
+    stops_at_threshold: bool = False
     _goal: Cell | None = field(default=None, init=False)
 
     def reset(self, rng: np.random.Generator) -> None:
         self._goal = None
 
     def act(self, obs: Observation) -> Move | None:
-        ratio = obs.cell_px / obs.step_px  # steps per cell
+        ratio = (obs.cell_px[0] / obs.step_px, obs.cell_px[1] / obs.step_px)  # steps/cell
+        cap = self.max_steps_per_move
         if self._goal is None:
-            reach_cells = self.budget * self.max_steps_per_move / ratio
+            reach = [self.budget * cells_of_move(cap, obs.step_px, c) for c in obs.cell_px]
             cx, cy = obs.cell
             best = max(
                 (
-                    (p, -abs(c[0] - cx) - abs(c[1] - cy), c)
+                    (p, -abs(c[0] - cx) - abs(c[1] - cy), (-c[0], -c[1]), c)
                     for c, p in self.true_probability.items()
-                    if max(abs(c[0] - cx), abs(c[1] - cy)) <= reach_cells
+                    if abs(c[0] - cx) <= reach[0] and abs(c[1] - cy) <= reach[1]
                 ),
                 default=None,
             )
-            self._goal = best[2] if best else obs.cell
+            self._goal = best[3] if best else obs.cell
         dx, dy = self._goal[0] - obs.cell[0], self._goal[1] - obs.cell[1]
         if dx == 0 and dy == 0:
             return None
-        cap = self.max_steps_per_move
-        sx = max(-cap, min(cap, round(dx * ratio)))
-        sy = max(-cap, min(cap, round(dy * ratio)))
+        sx = max(-cap, min(cap, round(dx * ratio[0])))
+        sy = max(-cap, min(cap, round(dy * ratio[1])))
         return Move(sx, sy)

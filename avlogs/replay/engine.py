@@ -1,21 +1,28 @@
 """The step loop: a controller flies through the logged views of a grid.
 
 At each step the view at the current cell is perceived (a look-up with the cache), the
-belief is formed (the view's probabilities, or fused over the views visited so far),
-and the episode ends when the belief's top probability reaches the threshold. Otherwise
-the controller's move (in image steps) becomes a lattice move (steps × step_px /
-cell_px, rounded half away from zero), which the off-grid rule resolves:
+belief is formed (the view's probabilities, or fused over the views seen so far, each
+frame once), and the episode ends when the belief's top probability reaches the
+threshold (a controller with ``stops_at_threshold = False``, the oracle, is asked for its
+move all the same). Otherwise the controller's move (in image steps) becomes a lattice
+move per axis, ``steps × step_px / cell_px`` with ``cell_px = f · spacing / Z`` (fx for
+x, fy for y), snapped to 1e-9 cells and rounded half away from zero
+(:func:`cells_of_move`), which the off-grid rule resolves:
 
 - ``clamp``: a target outside the lattice is clipped to its edge; a hole goes to the
   nearest recorded cell (each counted as a clamp);
 - ``stay``: a move off the lattice or onto a hole is not executed (counted as a clamp);
+  the camera keeps its view, and the controller is asked again (with inhibition of
+  return, for its next region) — the same frames are not fused twice;
 - ``nearest``: the nearest recorded cell to the target (counted when it differs);
 - ``terminate``: the episode ends (reason ``off_grid``).
 
 An episode also ends when the controller stops (``stop``; for active control: every
 region is already centred or visited), when the move rounds to no cell change
-(``zero_move``), when it lands on a cell already visited (``revisit``), or at the
-budget (``budget``). Undecided episodes still record the forced argmax.
+(``zero_move``), when it lands on a cell whose frames were all seen already
+(``revisit``; the start cell's frames count as seen when they were all fused at step 0),
+or at the budget (``budget``: the steps, executed or stayed, are bounded by it).
+Undecided episodes still record the forced argmax.
 """
 
 from __future__ import annotations
@@ -30,6 +37,7 @@ from numpy.typing import NDArray
 from avlogs.errors import ReplayError
 from avlogs.replay.controllers import Controller, Move, Observation
 from avlogs.replay.index import Cell, ViewIndex
+from avlogs.replay.lattice import cells_of_move
 from avlogs.replay.views import ViewSource
 
 __all__ = [
@@ -39,6 +47,7 @@ __all__ = [
     "Fusion",
     "OffGridRule",
     "Step",
+    "cells_of_move",
     "fuse",
     "run_episode",
 ]
@@ -134,10 +143,6 @@ def fuse(probs: list[NDArray[np.float32]], fusion: Fusion) -> NDArray[np.float64
     return out
 
 
-def _round_away(x: float) -> int:
-    return int(math.copysign(math.floor(abs(x) + 0.5), x))
-
-
 def _nearest(index: ViewIndex, target: Cell) -> Cell:
     return min(index.views, key=lambda c: ((c[0] - target[0]) ** 2 + (c[1] - target[1]) ** 2, c))
 
@@ -171,7 +176,7 @@ def run_episode(
     config: EpisodeConfig,
     rng: np.random.Generator,
     centre_px: tuple[float, float],
-    cell_px: float,
+    cell_px: tuple[float, float] | float,
 ) -> Episode:
     """Run one episode from ``start``; deterministic given ``rng``'s state.
 
@@ -183,39 +188,44 @@ def run_episode(
         config: Threshold, budget, rules.
         rng: Randomness for the controller (random baseline).
         centre_px: Image centre ``Ic`` (principal point) in full-frame pixels.
-        cell_px: Image shift between neighbouring cells in pixels (fx * spacing / Z).
+        cell_px: Image shift between neighbouring cells in pixels along image x and y
+            (``fx * spacing / Z``, ``fy * spacing / Z``); one number for both.
     """
     if start not in index.views:
         raise ReplayError(f"Start cell {start} has no logged view in {index.flight_id}.")
+    cpx = (float(cell_px), float(cell_px)) if isinstance(cell_px, int | float) else cell_px
     controller.reset(rng)
+    stops_at_threshold = bool(getattr(controller, "stops_at_threshold", True))
     cell = start
-    visits: dict[Cell, int] = {}
-    seen: list[NDArray[np.float32]] = []
+    visits: dict[Cell, int] = {}  # frames of each cell seen so far
+    fused: list[NDArray[np.float32]] = []  # probabilities of every frame seen, once each
     steps: list[Step] = []
     clamps = 0
     path_px = 0.0
     reason = "budget"
+    stayed = False  # the last move was not executed (``stay``): same view, ask again
     for k in range(config.budget + 1):
-        times = index.views[cell]
-        if k == 0 and config.all_frames_at_start:
-            observed = [views.view(t) for t in times]
-            log_time = times[0]
-        else:
-            n = visits.get(cell, 0)
-            log_time = times[n % len(times)]
-            observed = [views.view(log_time)]
-        visits[cell] = visits.get(cell, 0) + 1
-        seen.extend(v.probabilities for v in observed)
-        vp = observed[-1]
-        fusion = (
-            "mean"
-            if (k == 0 and config.all_frames_at_start and config.fusion == "none")
-            else config.fusion
-        )
-        belief = fuse(seen if fusion != "none" else [vp.probabilities], fusion)
-        region = (float(vp.regions[0, 0]), float(vp.regions[0, 1])) if len(vp.regions) else None
+        if not stayed:
+            times = index.views[cell]
+            if k == 0 and config.all_frames_at_start:
+                new_times = list(times)
+            else:
+                new_times = [times[visits.get(cell, 0) % len(times)]]
+            observed = [views.view(t) for t in new_times]
+            log_time = new_times[0]
+            visits[cell] = visits.get(cell, 0) + len(new_times)
+            fused.extend(v.probabilities for v in observed)
+            vp = observed[-1]
+            fusion = (
+                "mean"
+                if (k == 0 and config.all_frames_at_start and config.fusion == "none")
+                else config.fusion
+            )
+            belief = fuse(fused if fusion != "none" else [vp.probabilities], fusion)
+            region = (float(vp.regions[0, 0]), float(vp.regions[0, 1])) if len(vp.regions) else None
+        stayed = False
         step = Step(k, cell, log_time, vp.probabilities, belief, region)
-        if float(belief.max()) >= config.threshold:
+        if stops_at_threshold and float(belief.max()) >= config.threshold:
             steps.append(step)
             reason = "threshold"
             break
@@ -224,15 +234,17 @@ def run_episode(
             reason = "budget"
             break
         obs = Observation(
-            k, cell, vp.probabilities, belief, vp.regions, centre_px, config.step_px, cell_px
+            k, cell, vp.probabilities, belief, vp.regions, centre_px, config.step_px, cpx
         )
         move = controller.act(obs)
         if move is None:
             steps.append(step)
             reason = "stop"
             break
-        ratio = config.step_px / cell_px
-        dcell = (_round_away(move.steps_x * ratio), _round_away(move.steps_y * ratio))
+        dcell = (
+            cells_of_move(move.steps_x, config.step_px, cpx[0]),
+            cells_of_move(move.steps_y, config.step_px, cpx[1]),
+        )
         if dcell == (0, 0):
             steps.append(Step(k, cell, log_time, vp.probabilities, belief, region, move, (0, 0)))
             reason = "zero_move"
@@ -248,7 +260,10 @@ def run_episode(
             break
         ex = (executed[0] - cell[0], executed[1] - cell[1])
         steps.append(Step(k, cell, log_time, vp.probabilities, belief, region, move, ex, clamped))
-        path_px += math.hypot(ex[0], ex[1]) * cell_px
+        if config.off_grid == "stay" and ex == (0, 0):
+            stayed = True  # not executed: the controller is asked again from this view
+            continue
+        path_px += math.hypot(ex[0] * cpx[0], ex[1] * cpx[1])
         if executed in visits and len(index.views[executed]) <= visits[executed]:
             reason = "revisit"  # every frame there was seen already
             break

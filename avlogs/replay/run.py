@@ -130,18 +130,22 @@ def episode_seed(seed: int, flight_id: str) -> list[int]:
 
 
 def start_cells(
-    index: ViewIndex, config: ReplayConfig, fx_px: float, rng: np.random.Generator
+    index: ViewIndex,
+    config: ReplayConfig,
+    focal_px: tuple[float, float] | float,
+    rng: np.random.Generator,
 ) -> list[Cell]:
     """Draw ``episodes_per_grid`` start cells (with replacement when there are fewer)."""
-    px = index.grid.cell_shift_px(fx_px)
+    fx, fy = (focal_px, focal_px) if isinstance(focal_px, int | float) else focal_px
+    px, py = index.grid.cell_shift_px(fx), index.grid.cell_shift_px(fy)
     lim = config.start_max_px
     cand = [
-        c for c in index.cells if lim is None or (abs(c[0]) * px <= lim and abs(c[1]) * px <= lim)
+        c for c in index.cells if lim is None or (abs(c[0]) * px <= lim and abs(c[1]) * py <= lim)
     ]
     if not cand:
         raise ReplayError(
             f"No recorded start cell within {lim} px of the centre of {index.flight_id};"
-            f" the grid has {len(index.cells)} recorded cells, {px:.1f} px apart."
+            f" the grid has {len(index.cells)} recorded cells, {px:.1f} x {py:.1f} px apart."
         )
     n = config.episodes_per_grid
     picks = rng.choice(len(cand), size=n, replace=n > len(cand))
@@ -196,7 +200,7 @@ def replay_grid(
     if camera is None:
         raise ReplayError(f"{flight.path} has no camera model in its metadata.")
     centre = (camera.cx_px, camera.cy_px)
-    px = index.grid.cell_shift_px(camera.fx_px)
+    px = (index.grid.cell_shift_px(camera.fx_px), index.grid.cell_shift_px(camera.fy_px))
     views: ViewSource
     table: PerceptionTable | None = None
     if config.cache:
@@ -212,7 +216,7 @@ def replay_grid(
             c: float(views.view(ts[0]).probabilities[true_idx]) for c, ts in index.views.items()
         }
     seq = episode_seed(config.seed, index.flight_id)
-    starts = start_cells(index, config, camera.fx_px, np.random.default_rng(seq))
+    starts = start_cells(index, config, (camera.fx_px, camera.fy_px), np.random.default_rng(seq))
     controller = make_controller(config, true_prob)
     rows: list[dict[str, Any]] = []
     episodes: list[Episode] = []

@@ -250,13 +250,21 @@ def _missing(flight: Flight, config: ViewConfig, episode: EpisodeLog | None) -> 
             " camera model"
         )
     if episode is not None:
-        lacks = [f"{t} ({what})" for t, what in EPISODE_TOPICS.items() if t not in have]
+        # Every episode has probabilities and a decision; moves only when it moved, and
+        # salient regions only where a view had one.
+        need = [s.TOPIC_PROBABILITIES, s.TOPIC_DECISION]
+        lacks = [f"{t} ({EPISODE_TOPICS[t]})" for t in need if t not in have]
         if lacks:
             out.append(
                 f"{name} is an episode without perception data: it lacks {', '.join(lacks)};"
                 " the recording shows its images and poses only"
                 + (", with recomputed perception layers" if config.perception else "")
             )
+        moved = episode.decision.moves if episode.decision is not None else 0
+        moves = [s.TOPIC_STEP_CMD, s.TOPIC_STEP_EXEC]
+        lacks = [f"{t} ({EPISODE_TOPICS[t]})" for t in moves if t not in have]
+        if moved and lacks:
+            out.append(f"{name} made {moved} moves but lacks {', '.join(lacks)}")
         if s.TOPIC_STEP_EXEC in have and episode.cell_px is None:
             out.append(f"{name} has no grid spec; executed moves cannot be drawn in pixels")
     if config.pose_topic not in have:

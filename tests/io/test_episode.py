@@ -72,7 +72,9 @@ def test_round_trip(tmp_path: Path) -> None:
     assert (back.source_flight, back.mode, back.class_names) == ("g", "active", NAMES)
     assert back.replay_config == log.replay_config
     assert back.threshold == 0.7 and back.step_px == 10.0
-    assert back.cell_px == pytest.approx((GRID.cell_shift_px(537.29),) * 2, rel=1e-3)
+    assert back.cell_px == pytest.approx(
+        (GRID.cell_shift_px(537.29), GRID.cell_shift_px(527.0)), rel=1e-3
+    )
     flight = open_flight(path)
     assert flight.meta is not None and flight.meta.extra["end_reason"] == "threshold"
     assert [f.data for f in flight.iter_frames(decode=False)] == frames

@@ -22,6 +22,7 @@ from avlogs.replay.controllers import (
 )
 from avlogs.replay.engine import EpisodeConfig, fuse, run_episode
 from avlogs.replay.index import ViewIndex
+from avlogs.replay.lattice import cells_of_move
 from avlogs.replay.views import ViewPerception
 from avlogs.types import GridSpec
 
@@ -73,7 +74,7 @@ class SyntheticViews:
         return ViewPerception(probs, np.array(regions, dtype=np.float64))
 
 
-def run(start, views=None, controller=None, index=None, **cfg):
+def run(start, views=None, controller=None, index=None, cell_px=CELL_PX, **cfg):
     return run_episode(
         index or make_index(),
         views or SyntheticViews(),
@@ -82,7 +83,7 @@ def run(start, views=None, controller=None, index=None, **cfg):
         EpisodeConfig(**cfg),
         np.random.default_rng(0),
         CENTRE,
-        CELL_PX,
+        cell_px,
     )
 
 
@@ -105,7 +106,7 @@ def test_floor_keeps_sign_and_truncates_towards_zero():
         np.array([[428 - 19.0, 240 + 29.0, 1]]),
         CENTRE,
         10.0,
-        CELL_PX,
+        (CELL_PX, CELL_PX),
     )
     assert ActiveController().act(obs) == Move(-1, 2)
 
@@ -141,13 +142,39 @@ def test_clamping_at_each_edge(obj, start, edge_cell):
     assert ep.steps[1].cell == edge_cell and ep.end_reason == "stop"
 
 
-def test_off_grid_rules_stay_and_terminate():
-    no_ior = ActiveController(ActiveConfig(inhibition_of_return=False))
-    ep = run((5, 0), views=SyntheticViews(obj_px=(400.0, 0.0)), off_grid="stay", controller=no_ior)
-    assert ep.steps[0].executed_cells == (0, 0) and ep.steps[0].clamped
-    assert ep.end_reason == "revisit"
+def test_off_grid_terminate():
     ep = run((5, 0), views=SyntheticViews(obj_px=(400.0, 0.0)), off_grid="terminate")
     assert ep.end_reason == "off_grid" and ep.clamps == 1 and len(ep.steps) == 1
+
+
+def test_stay_keeps_the_view_and_asks_the_controller_again():
+    """``stay``: the off-lattice move is not executed; with inhibition of return the
+    controller picks its next region from the same view (it is not a revisit)."""
+    views = SyntheticViews(obj_px=(400.0, 0.0), second=(40.0, 0.0), near_px=5.0)
+    ep = run((5, 0), views=views, off_grid="stay")
+    first, second = ep.steps[0], ep.steps[1]
+    assert first.requested == Move(10, 0) and first.executed_cells == (0, 0) and first.clamped
+    assert second.cell == (5, 0) and second.log_time_ns == first.log_time_ns  # same view
+    assert second.requested == Move(-6, 0)  # the second region, 40 - 5 * 20 = -60 px away
+    assert ep.steps[2].cell == (2, 0) and ep.end_reason == "stop"  # both regions visited
+    assert ep.clamps == 1 and ep.moves == 1
+    assert views.calls == len({(s.cell, s.log_time_ns) for s in ep.steps})  # perceived once
+
+
+def test_stay_without_ior_repeats_until_the_budget():
+    no_ior = ActiveController(ActiveConfig(inhibition_of_return=False))
+    views = SyntheticViews(obj_px=(400.0, 0.0))
+    ep = run((5, 0), views=views, off_grid="stay", controller=no_ior, budget=3)
+    assert [s.executed_cells for s in ep.steps[:3]] == [(0, 0)] * 3
+    assert ep.end_reason == "budget" and len(ep.steps) == 4 and ep.moves == 0
+    assert views.calls == 1  # one view, perceived and fused once
+
+
+def test_stay_is_not_terminate_relabelled():
+    views = SyntheticViews(obj_px=(400.0, 0.0), second=(40.0, 0.0), near_px=5.0)
+    stay = run((5, 0), views=views, off_grid="stay")
+    term = run((5, 0), views=views, off_grid="terminate")
+    assert len(stay.steps) > len(term.steps) and stay.end_reason != "off_grid"
 
 
 def test_hole_goes_to_nearest_recorded_cell():
@@ -246,3 +273,140 @@ def test_threshold_out_of_range(threshold):
 def test_start_without_view():
     with pytest.raises(ReplayError, match=r"Start cell \(0, 0\) has no logged view"):
         run((0, 0), index=make_index(holes=((0, 0),)))
+
+
+#: Views where nothing is ever confident (the object is far off the lattice).
+FAR = SyntheticViews(obj_px=(5000.0, 5000.0))
+
+
+class Scripted:
+    """Makes the given moves in order, then stops."""
+
+    name = "scripted"
+
+    def __init__(self, *moves: tuple[int, int]) -> None:
+        self.moves = [Move(*m) for m in moves]
+
+    def reset(self, rng: np.random.Generator) -> None:
+        self.left = list(self.moves)
+
+    def act(self, obs: Observation) -> Move | None:
+        return self.left.pop(0) if self.left else None
+
+
+@pytest.mark.parametrize("fusion", ["none", "mean", "product"])
+def test_coming_back_to_the_start_is_a_revisit(fusion: str) -> None:
+    """All the start cell's frames were fused at step 0: returning there shows nothing
+    new, so the revisit rule fires and none of those frames is fused again."""
+    views = SyntheticViews(noise=(0.2, 0.9, 0.7) + (0.5,) * 7)
+    idx = make_index(frames=3)
+    ep = run((1, 1), index=idx, views=views, controller=Scripted((2, 0), (-2, 0)), fusion=fusion)
+    assert [s.cell for s in ep.steps] == [(1, 1), (2, 1)]
+    assert ep.end_reason == "revisit" and ep.moves == 2
+    assert views.calls == 4  # three frames at the start, one at (2, 1); none twice
+    if fusion == "mean":
+        # (2, 1) shows its frame 0 (p 0.2); the start frames count once
+        assert ep.steps[-1].belief[0] == pytest.approx((0.2 + 0.9 + 0.7 + 0.2) / 4, abs=1e-6)
+
+
+def test_a_cell_with_unseen_frames_is_not_a_revisit() -> None:
+    views = SyntheticViews(noise=(0.2, 0.9, 0.7) + (0.5,) * 7)
+    idx = make_index(frames=3)
+    ep = run(
+        (1, 1),
+        index=idx,
+        views=views,
+        controller=Scripted((2, 0), (-2, 0), (2, 0)),
+        all_frames_at_start=False,
+    )
+    # (1,1) frame 0, (2,1) frame 0, (1,1) frame 1, (2,1) frame 1: four distinct views.
+    assert [s.cell for s in ep.steps] == [(1, 1), (2, 1), (1, 1), (2, 1)]
+    assert len({s.log_time_ns for s in ep.steps}) == 4
+
+
+@pytest.mark.parametrize("cell_px", [60.0, 60.000000000000014, 59.999999999999986])
+def test_half_a_cell_rounds_away_from_zero_whatever_the_float_noise(cell_px: float) -> None:
+    assert cells_of_move(3, 10.0, cell_px) == 1
+    assert cells_of_move(-3, 10.0, cell_px) == -1
+    assert cells_of_move(2, 10.0, cell_px) == 0
+    assert cells_of_move(9, 10.0, cell_px) == 2  # 1.5 cells
+    ep = run((0, 0), views=FAR, controller=Scripted((3, -3)), cell_px=cell_px)
+    assert ep.steps[0].executed_cells == (1, -1)
+
+
+def run_px(start, cell_px, **kwargs):
+    cfg = {k: kwargs.pop(k) for k in list(kwargs) if k in ("budget", "off_grid", "threshold")}
+    return run_episode(
+        kwargs.pop("index", make_index()),
+        kwargs.pop("views", SyntheticViews()),
+        kwargs.pop("controller", ActiveController()),
+        start,
+        EpisodeConfig(**cfg),
+        np.random.default_rng(0),
+        CENTRE,
+        cell_px,
+    )
+
+
+def test_vertical_moves_use_the_vertical_cell_shift() -> None:
+    """A move in y shifts the image by fy·Δy/Z: with cells 20 px wide and 10 px tall,
+    4 steps of 10 px are 2 cells across but 4 cells down."""
+    ep = run_px((0, 0), (20.0, 10.0), views=FAR, controller=Scripted((4, 4)))
+    assert ep.steps[0].executed_cells == (2, 4)
+    assert ep.path_px == pytest.approx(np.hypot(40.0, 40.0))
+
+
+def test_active_targets_use_the_vertical_cell_shift() -> None:
+    obs = Observation(
+        0,
+        (0, 2),
+        np.zeros(2, np.float32),
+        np.zeros(2),
+        np.array([[428.0, 250.0, 1.0]]),
+        CENTRE,
+        10.0,
+        (20.0, 10.0),
+    )
+    ctl = ActiveController()
+    ctl.reset(np.random.default_rng(0))
+    assert ctl.act(obs) == Move(0, 1)
+    assert ctl._targets == [(0.0, 2 * 10.0 + 10.0)]
+
+
+def test_oracle_does_not_stop_on_a_confident_wrong_start() -> None:
+    """The start view is 95% sure of the wrong class; the oracle still goes to the view
+    with the highest true-class probability within reach and decides there."""
+
+    class WrongAtStart(SyntheticViews):
+        def view(self, t):
+            v = super().view(t)
+            if self.cell_of(t) == (-3, -2):
+                return ViewPerception(np.array([0.05, 0.95], np.float32), v.regions)
+            return v
+
+    idx = make_index()
+    views = WrongAtStart(obj_px=(40.0, 20.0), near_px=5.0)
+    truth = {c: float(views.view(ts[0]).probabilities[0]) for c, ts in idx.views.items()}
+    ep = run((-3, -2), index=idx, views=views, controller=OracleController(truth, budget=10))
+    assert ep.steps[-1].cell == (2, 1) and ep.predicted == 0 and ep.decided
+    assert ep.end_reason == "stop" and ep.moves >= 1
+
+
+def test_oracle_decides_at_the_start_when_it_is_the_best_view() -> None:
+    idx = make_index()
+    views = SyntheticViews(obj_px=(0.0, 0.0), near_px=5.0)
+    truth = {c: float(views.view(ts[0]).probabilities[0]) for c, ts in idx.views.items()}
+    ep = run((0, 0), index=idx, views=views, controller=OracleController(truth, budget=10))
+    assert ep.moves == 0 and ep.end_reason == "stop" and ep.decided
+
+
+def test_oracle_stays_within_its_reach() -> None:
+    """One move of at most 2 steps (one 20-px cell): the best view 4 cells away is out
+    of reach, so the oracle takes the best view it can reach."""
+    idx = make_index()
+    views = SyntheticViews(obj_px=(80.0, 0.0), near_px=5.0)
+    truth = {c: float(views.view(ts[0]).probabilities[0]) for c, ts in idx.views.items()}
+    truth[(1, 0)] = 0.7
+    ora = OracleController(truth, budget=1, max_steps_per_move=2)
+    ep = run((0, 0), index=idx, views=views, controller=ora, budget=1)
+    assert ep.steps[-1].cell == (1, 0)

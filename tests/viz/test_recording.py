@@ -251,3 +251,36 @@ def test_failed_merge(episodes, tmp_path, monkeypatch):
     with pytest.raises(ViewError, match=r"Merging 2 recordings into .*all\.rrd failed"):
         record_flights(episodes, tmp_path / "all.rrd", cfg)
     assert list(tmp_path.iterdir()) == []
+
+
+def test_an_episode_without_moves_is_not_missing_perception_data(sim_flights, tmp_path):
+    """A passive episode has probabilities and a decision but no moves: nothing to warn."""
+    from avlogs.models import CnnConfig, FastClassifier, build_model
+    from avlogs.perception import PerceptionConfig
+    from avlogs.replay.engine import EpisodeConfig
+    from avlogs.replay.index import build_view_index
+    from avlogs.replay.run import ReplayConfig, replay, save_episode
+    from avlogs.replay.views import ViewPerceiver
+
+    cfg = ReplayConfig(mode="passive", episode=EpisodeConfig(threshold=0.3), episodes_per_grid=2)
+    perceiver = ViewPerceiver(
+        FastClassifier(build_model(CnnConfig(), seed=0)), PerceptionConfig(), "random-seed-0"
+    )
+    flight = open_flight(sim_flights["mug-grid"])
+    _, grids = replay([flight.path], perceiver, cfg, cache_dir=tmp_path / "cache")
+    ep = grids[0].episodes[0]
+    assert ep.moves == 0
+    path = save_episode(
+        tmp_path / "passive.mcap",
+        flight,
+        build_view_index(flight),
+        ep,
+        perceiver.class_names,
+        cfg,
+        0,
+    )
+    warned: list[str] = []
+    res = record_flights([path], tmp_path / "passive.rrd", warn=warned.append)
+    verify(res.out)
+    assert not any("without perception data" in w for w in warned), warned
+    assert res.recordings[0].missing == ()
