@@ -173,8 +173,9 @@ class GridSpec:
         nx, ny = self.shape
         return nx * ny
 
-    def cell_position_m(self, ix: int, iy: int) -> tuple[float, float, float]:
-        """World position of the camera at cell ``(ix, iy)``."""
+    def cell_position_m(self, ix: float, iy: float) -> tuple[float, float, float]:
+        """World position of the camera at cell ``(ix, iy)`` (fractional cells: any
+        position of the lattice's plane)."""
         o, u, v, s = self.origin_m, self.u_axis, self.v_axis, self.spacing_m
         return (
             o[0] + s * (ix * u[0] + iy * v[0]),

@@ -59,6 +59,16 @@ def add_parser(sub: Any) -> None:
     p.add_argument("--workers", type=int, default=1)
     p.add_argument("--threads", type=int, default=1, help="torch threads per process")
     p.add_argument("--save-episodes", type=int, default=0, metavar="K")
+    engines = ["replay", "closed-loop"]
+    help_engine = "answer moves with the logged views, or fly them in the simulator"
+    p.add_argument("--engine", choices=engines, default="replay", help=help_engine)
+    p.add_argument(
+        "--motion-noise-px",
+        type=float,
+        default=0.0,
+        metavar="SIGMA",
+        help="closed loop: actuation noise per axis and move (image px)",
+    )
     p.add_argument("--quiet", action="store_true")
 
 
@@ -96,6 +106,8 @@ def run(args: argparse.Namespace) -> int:
         start_max_px=args.start_max_px,
         cache=not args.no_cache,
         tolerance=args.tolerance,
+        engine=args.engine,
+        motion_noise_px=args.motion_noise_px,
     )
     experiment = Experiment(
         modes=cast(Any, tuple(m.strip() for m in args.mode.split(",") if m.strip())),

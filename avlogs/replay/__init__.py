@@ -23,6 +23,7 @@ from avlogs.replay.controllers import (
     RandomController,
 )
 from avlogs.replay.engine import Episode, EpisodeConfig, Step, run_episode
+from avlogs.replay.episodes import save_episode
 from avlogs.replay.index import ViewIndex, build_view_index, load_or_build_view_index
 from avlogs.replay.model import perceiver_from_run
 from avlogs.replay.results import load_results, save_results
@@ -33,7 +34,6 @@ from avlogs.replay.run import (
     ReplayConfig,
     prepare_caches,
     replay,
-    save_episode,
 )
 from avlogs.replay.views import (
     CachedViews,

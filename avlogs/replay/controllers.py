@@ -65,6 +65,8 @@ class Observation:
         step_px: One step in image pixels (10 in the paper).
         cell_px: Image shift between neighbouring cells along image x and y, in pixels
             (``fx · spacing / Z``, ``fy · spacing / Z``).
+        position_px: The camera's position on the lattice plane in image pixels from the
+            grid's centre (default ``cell · cell_px``; a closed-loop flight's exact one).
     """
 
     step: int
@@ -75,6 +77,14 @@ class Observation:
     centre_px: tuple[float, float]
     step_px: float
     cell_px: tuple[float, float]
+    position_px: tuple[float, float] | None = None
+
+    @property
+    def camera_px(self) -> tuple[float, float]:
+        """The camera's position on the lattice plane, in image pixels."""
+        if self.position_px is not None:
+            return self.position_px
+        return (self.cell[0] * self.cell_px[0], self.cell[1] * self.cell_px[1])
 
 
 class Controller(Protocol):
@@ -160,7 +170,7 @@ class ActiveController:
     def act(self, obs: Observation) -> Move | None:
         cfg = self.config
         cx, cy = obs.centre_px
-        px, py = obs.cell[0] * obs.cell_px[0], obs.cell[1] * obs.cell_px[1]
+        px, py = obs.camera_px
         for x, y, _ in obs.regions:
             tx, ty = px + (x - cx), py + (y - cy)  # target on the lattice plane
             if cfg.inhibition_of_return and any(

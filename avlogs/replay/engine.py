@@ -29,7 +29,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import Literal
+from typing import Literal, Protocol
 
 import numpy as np
 from numpy.typing import NDArray
@@ -45,6 +45,9 @@ __all__ = [
     "Episode",
     "EpisodeConfig",
     "Fusion",
+    "GridLattice",
+    "Landing",
+    "Lattice",
     "OffGridRule",
     "Step",
     "cells_of_move",
@@ -143,6 +146,49 @@ def fuse(probs: list[NDArray[np.float32]], fusion: Fusion) -> NDArray[np.float64
     return out
 
 
+@dataclass(frozen=True, slots=True)
+class Landing:
+    """Where a commanded move lands.
+
+    Attributes:
+        cell: The place reached, or None when the move ends the episode (``terminate``).
+        delta: The executed move in the lattice's units (cells; steps in closed loop).
+        clamped: The off-grid rule changed the move.
+        zero: The move rounds to no change of place (nothing executed).
+    """
+
+    cell: Cell | None
+    delta: tuple[int, int]
+    clamped: bool = False
+    zero: bool = False
+
+
+class Lattice(Protocol):
+    """Where an episode can be: places, the frames seen there, and how a move lands.
+
+    A replay's lattice is the logged grid (:class:`GridLattice`); a closed-loop flight's
+    is the plane it flies in (:mod:`avlogs.replay.closed_loop`). The step loop in
+    :func:`run_episode` is the same for both.
+    """
+
+    @property
+    def cell_px(self) -> tuple[float, float]:
+        """Image shift of one lattice unit along image x and y, in pixels."""
+        ...
+
+    def frames(self, cell: Cell) -> tuple[int, ...]:
+        """The view ids (log times) at ``cell``; empty where nothing can be seen."""
+        ...
+
+    def land(self, cell: Cell, move: Move, step_px: float, rule: OffGridRule) -> Landing:
+        """Resolve ``move`` (image steps of ``step_px``) from ``cell`` under ``rule``."""
+        ...
+
+    def position_px(self, cell: Cell) -> tuple[float, float]:
+        """The camera's position on the lattice plane, in image pixels from its centre."""
+        ...
+
+
 def _nearest(index: ViewIndex, target: Cell) -> Cell:
     return min(index.views, key=lambda c: ((c[0] - target[0]) ** 2 + (c[1] - target[1]) ** 2, c))
 
@@ -168,32 +214,68 @@ def _resolve(
     return clipped, True
 
 
+@dataclass(frozen=True, slots=True, eq=False)
+class GridLattice:
+    """The logged grid as a lattice: its view index and its cell shift (replay)."""
+
+    index: ViewIndex
+    cell_px: tuple[float, float]
+
+    def frames(self, cell: Cell) -> tuple[int, ...]:
+        return self.index.views.get(cell, ())
+
+    def land(self, cell: Cell, move: Move, step_px: float, rule: OffGridRule) -> Landing:
+        dcell = (
+            cells_of_move(move.steps_x, step_px, self.cell_px[0]),
+            cells_of_move(move.steps_y, step_px, self.cell_px[1]),
+        )
+        if dcell == (0, 0):
+            return Landing(cell, (0, 0), zero=True)
+        target = (cell[0] + dcell[0], cell[1] + dcell[1])
+        executed, clamped = _resolve(self.index, cell, target, rule)
+        if executed is None:
+            return Landing(None, (0, 0), clamped=True)
+        return Landing(executed, (executed[0] - cell[0], executed[1] - cell[1]), clamped)
+
+    def position_px(self, cell: Cell) -> tuple[float, float]:
+        return (cell[0] * self.cell_px[0], cell[1] * self.cell_px[1])
+
+
 def run_episode(
-    index: ViewIndex,
+    where: ViewIndex | Lattice,
     views: ViewSource,
     controller: Controller,
     start: Cell,
     config: EpisodeConfig,
     rng: np.random.Generator,
     centre_px: tuple[float, float],
-    cell_px: tuple[float, float] | float,
+    cell_px: tuple[float, float] | float | None = None,
 ) -> Episode:
     """Run one episode from ``start``; deterministic given ``rng``'s state.
 
     Args:
-        index: The grid's view index.
-        views: Perception of logged views (cached or live).
+        where: The grid's view index (a replay), or any :class:`Lattice`.
+        views: Perception of the views (cached, live or rendered).
         controller: The policy.
         start: Start cell (must have a view).
         config: Threshold, budget, rules.
         rng: Randomness for the controller (random baseline).
         centre_px: Image centre ``Ic`` (principal point) in full-frame pixels.
-        cell_px: Image shift between neighbouring cells in pixels along image x and y
-            (``fx * spacing / Z``, ``fy * spacing / Z``); one number for both.
+        cell_px: With a view index: the image shift between neighbouring cells in pixels
+            along image x and y (``fx * spacing / Z``, ``fy * spacing / Z``), or one
+            number for both.
     """
-    if start not in index.views:
-        raise ReplayError(f"Start cell {start} has no logged view in {index.flight_id}.")
-    cpx = (float(cell_px), float(cell_px)) if isinstance(cell_px, int | float) else cell_px
+    if isinstance(where, ViewIndex):
+        if cell_px is None:
+            raise ReplayError("run_episode on a view index needs cell_px.")
+        cpx = (float(cell_px), float(cell_px)) if isinstance(cell_px, int | float) else cell_px
+        lattice: Lattice = GridLattice(where, cpx)
+        name = where.flight_id
+    else:
+        lattice, name = where, "the lattice"
+    if not lattice.frames(start):
+        raise ReplayError(f"Start cell {start} has no logged view in {name}.")
+    cpx = lattice.cell_px
     controller.reset(rng)
     stops_at_threshold = bool(getattr(controller, "stops_at_threshold", True))
     cell = start
@@ -206,7 +288,7 @@ def run_episode(
     stayed = False  # the last move was not executed (``stay``): same view, ask again
     for k in range(config.budget + 1):
         if not stayed:
-            times = index.views[cell]
+            times = lattice.frames(cell)
             if k == 0 and config.all_frames_at_start:
                 new_times = list(times)
             else:
@@ -234,37 +316,53 @@ def run_episode(
             reason = "budget"
             break
         obs = Observation(
-            k, cell, vp.probabilities, belief, vp.regions, centre_px, config.step_px, cpx
+            k,
+            cell,
+            vp.probabilities,
+            belief,
+            vp.regions,
+            centre_px,
+            config.step_px,
+            cpx,
+            lattice.position_px(cell),
         )
         move = controller.act(obs)
         if move is None:
             steps.append(step)
             reason = "stop"
             break
-        dcell = (
-            cells_of_move(move.steps_x, config.step_px, cpx[0]),
-            cells_of_move(move.steps_y, config.step_px, cpx[1]),
-        )
-        if dcell == (0, 0):
+        landing = lattice.land(cell, move, config.step_px, config.off_grid)
+        if landing.zero:
             steps.append(Step(k, cell, log_time, vp.probabilities, belief, region, move, (0, 0)))
             reason = "zero_move"
             break
-        target = (cell[0] + dcell[0], cell[1] + dcell[1])
-        executed, clamped = _resolve(index, cell, target, config.off_grid)
-        clamps += int(clamped)
+        clamps += int(landing.clamped)
+        executed = landing.cell
         if executed is None:
             steps.append(
                 Step(k, cell, log_time, vp.probabilities, belief, region, move, (0, 0), True)
             )
             reason = "off_grid"
             break
-        ex = (executed[0] - cell[0], executed[1] - cell[1])
-        steps.append(Step(k, cell, log_time, vp.probabilities, belief, region, move, ex, clamped))
-        if config.off_grid == "stay" and ex == (0, 0):
+        steps.append(
+            Step(
+                k,
+                cell,
+                log_time,
+                vp.probabilities,
+                belief,
+                region,
+                move,
+                landing.delta,
+                landing.clamped,
+            )
+        )
+        if config.off_grid == "stay" and executed == cell:
             stayed = True  # not executed: the controller is asked again from this view
             continue
-        path_px += math.hypot(ex[0] * cpx[0], ex[1] * cpx[1])
-        if executed in visits and len(index.views[executed]) <= visits[executed]:
+        (x0, y0), (x1, y1) = lattice.position_px(cell), lattice.position_px(executed)
+        path_px += math.hypot(x1 - x0, y1 - y0)
+        if executed in visits and len(lattice.frames(executed)) <= visits[executed]:
             reason = "revisit"  # every frame there was seen already
             break
         cell = executed

@@ -22,6 +22,7 @@ from avlogs.errors import ConfigError
 from avlogs.executor import Executor
 from avlogs.io import load_manifest, manifest_root, open_flight, resolve_entry_path
 from avlogs.models import load_run_config, set_torch_threads
+from avlogs.replay.episodes import save_episode
 from avlogs.replay.index import load_or_build_view_index
 from avlogs.replay.model import perceiver_from_run
 from avlogs.replay.results import save_results
@@ -32,11 +33,10 @@ from avlogs.replay.run import (
     ReplayConfig,
     prepare_caches,
     replay,
-    save_episode,
 )
 from avlogs.types import FlightKind
 
-__all__ = ["Experiment", "ExperimentResult", "grid_flights", "run_experiment"]
+__all__ = ["Experiment", "ExperimentResult", "grid_flights", "grid_specs", "run_experiment"]
 
 
 @dataclass(frozen=True, slots=True)
@@ -117,6 +117,19 @@ def grid_flights(
     return paths
 
 
+def grid_specs(manifest: str | os.PathLike[str]) -> dict[str, Any]:
+    """Flight id → flight spec of every simulated grid scan of a manifest (the scenes a
+    closed-loop flight rebuilds)."""
+    from avlogs.sim.presets import spec_from_entry
+
+    m = load_manifest(manifest)
+    return {
+        e.flight_id: spec_from_entry(e)
+        for e in m.entries
+        if e.kind is FlightKind.GRID_SCAN and "instance_index" in e.params
+    }
+
+
 def run_experiment(
     run_dir: str | os.PathLike[str],
     experiment: Experiment,
@@ -165,7 +178,15 @@ def run_experiment(
     folder = Path(out)
     cache = Path(cache_dir) if cache_dir else folder / "cache"
     base = experiment.base
-    if base.cache:
+    specs: dict[str, Any] | None = None
+    if base.engine == "closed-loop":
+        if experiment.save_episodes > 0:
+            raise ConfigError(
+                "--save-episodes is not available with --engine closed-loop yet; save"
+                " episodes from a replay (--engine replay)."
+            )
+        specs = grid_specs(manifest or load_run_config(run_dir)["data"]["manifest"])
+    if base.cache and base.engine == "replay":
         prepare_caches(
             paths,
             perceiver,
@@ -179,8 +200,14 @@ def run_experiment(
     configs = experiment.runs()
     for cfg in configs:
         say(f"replay: {cfg.mode} at threshold {cfg.episode.threshold} on {len(paths)} grids")
+        in_process = base.cache and base.engine == "replay"  # cached replays are look-ups
         table, grids = replay(
-            paths, perceiver, cfg, cache_dir=cache, workers=1 if base.cache else workers
+            paths,
+            perceiver,
+            cfg,
+            cache_dir=cache,
+            workers=1 if in_process else workers,
+            specs=specs,
         )
         tables.append(table)
         grids_by_mode.setdefault(cfg.mode, list(grids))
@@ -241,4 +268,3 @@ def _save_episodes(
             save_episode(path, opened[i], indexes[i], g.episodes[k], class_names, cfg, k)
             paths.append(path)
     return paths
-

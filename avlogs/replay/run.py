@@ -7,21 +7,20 @@ one row per episode (columns in :data:`RESULT_COLUMNS`).
 
 from __future__ import annotations
 
+import math
 import os
 import zlib
 from collections.abc import Callable, Sequence
-from dataclasses import asdict, dataclass, field, replace
+from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from typing import Any, Final, Literal
 
 import numpy as np
 import pandas as pd
 
-from avlogs._version import __version__
 from avlogs.errors import ReplayError
 from avlogs.executor import Executor, make_executor
 from avlogs.io import Flight, open_flight
-from avlogs.io.episode import STEP_NS, EpisodeDecision, EpisodeLog, EpisodeStep, write_episode
 from avlogs.models.runtime import single_thread
 from avlogs.replay.controllers import (
     ActiveConfig,
@@ -41,7 +40,7 @@ from avlogs.replay.views import (
     ViewSource,
     load_or_build_table,
 )
-from avlogs.types import FlightKind, Pose
+from avlogs.types import FlightKind
 
 __all__ = [
     "MODES",
@@ -54,7 +53,6 @@ __all__ = [
     "prepare_caches",
     "replay",
     "replay_grid",
-    "save_episode",
     "start_cells",
 ]
 
@@ -84,7 +82,14 @@ RESULT_COLUMNS: Final = (
     "end_reason",
     "steps",
     "seed",
+    "engine",
+    "end_x_px",
+    "end_y_px",
 )
+
+#: How an episode's moves are answered: the logged views (replay) or flown and rendered.
+Engine = Literal["replay", "closed-loop"]
+ENGINES: Final = ("replay", "closed-loop")
 
 
 @dataclass(frozen=True, slots=True)
@@ -101,6 +106,10 @@ class ReplayConfig:
             offset from the centre cell is at most this in both axes (``None``: all).
         cache: Use the per-view perception cache (results are identical without).
         tolerance: View-index snap tolerance (fraction of the spacing).
+        engine: ``replay`` (logged views) or ``closed-loop`` (each move flown in the
+            simulator, :mod:`avlogs.replay.closed_loop`).
+        motion_noise_px: Closed loop only: σ of the actuation noise per axis and move,
+            in image pixels.
     """
 
     mode: Mode = "active"
@@ -111,8 +120,23 @@ class ReplayConfig:
     start_max_px: float | None = None
     cache: bool = True
     tolerance: float = 0.3
+    engine: Engine = "replay"
+    motion_noise_px: float = 0.0
 
     def __post_init__(self) -> None:
+        if self.engine not in ENGINES:
+            raise ReplayError(f"engine must be one of {list(ENGINES)}, got {self.engine!r}.")
+        if not (math.isfinite(self.motion_noise_px) and self.motion_noise_px >= 0):
+            raise ReplayError(
+                f"--motion-noise-px must be a finite number >= 0, got {self.motion_noise_px}."
+            )
+        if self.motion_noise_px > 0 and self.engine != "closed-loop":
+            raise ReplayError("--motion-noise-px needs --engine closed-loop.")
+        if self.engine == "closed-loop" and self.mode == "oracle":
+            raise ReplayError(
+                "The oracle needs every view's true-class probability; it runs in replay only"
+                " (drop oracle from --mode, or use --engine replay)."
+            )
         if self.mode not in MODES:
             raise ReplayError(f"Mode must be one of {list(MODES)}, got {self.mode!r}.")
         if self.episodes_per_grid < 1:
@@ -192,8 +216,18 @@ def replay_grid(
     config: ReplayConfig,
     cache_dir: Path | None = None,
     progress: Callable[[int, int], None] | None = None,
+    spec: Any = None,
 ) -> GridReplay:
-    """Run ``config.episodes_per_grid`` episodes on one grid-scan flight."""
+    """Run ``config.episodes_per_grid`` episodes on one grid-scan flight.
+
+    Args:
+        spec: The grid's flight spec (``avlogs.sim`` ``FlightSpec``), needed by the
+            closed-loop engine to rebuild the scene.
+    """
+    if config.engine == "closed-loop":
+        from avlogs.replay.closed_loop import fly_grid
+
+        return fly_grid(flight, perceiver, config, spec)
     index = load_or_build_view_index(flight, tolerance=config.tolerance)
     true_idx = _check_classes(index, perceiver.class_names, flight.path)
     camera = flight.meta.camera if flight.meta else None
@@ -233,32 +267,55 @@ def replay_grid(
         )
         episodes.append(ep)
         end = ep.steps[-1].cell
+        end_px = (end[0] * px[0], end[1] * px[1])
         rows.append(
-            {
-                "flight": index.flight_id,
-                "label": index.label,
-                "instance": index.instance,
-                "episode": i,
-                "mode": config.mode,
-                "threshold": config.episode.threshold,
-                "start_ix": start[0],
-                "start_iy": start[1],
-                "end_ix": end[0],
-                "end_iy": end[1],
-                "decided": ep.decided,
-                "predicted": perceiver.class_names[ep.predicted],
-                "correct": ep.predicted == true_idx,
-                "final_probability": ep.final_probability,
-                "moves": ep.moves,
-                "path_px": ep.path_px,
-                "clamps": ep.clamps,
-                "on_recorded": ep.clamps == 0,
-                "end_reason": ep.end_reason,
-                "steps": len(ep.steps),
-                "seed": config.seed,
-            }
+            episode_row(index, config, i, start, end, end_px, ep, perceiver.class_names, true_idx)
         )
     return GridReplay(index.flight_id, tuple(rows), tuple(episodes))
+
+
+def episode_row(
+    index: ViewIndex,
+    config: ReplayConfig,
+    number: int,
+    start: Cell,
+    end: Cell,
+    end_px: tuple[float, float],
+    ep: Episode,
+    class_names: Sequence[str],
+    true_idx: int,
+) -> dict[str, Any]:
+    """The results-table row of one episode (columns :data:`RESULT_COLUMNS`).
+
+    ``end`` is the logged cell nearest the end position, ``end_px`` the end position on
+    the lattice plane in image pixels from the centre cell.
+    """
+    return {
+        "flight": index.flight_id,
+        "label": index.label,
+        "instance": index.instance,
+        "episode": number,
+        "mode": config.mode,
+        "threshold": config.episode.threshold,
+        "start_ix": start[0],
+        "start_iy": start[1],
+        "end_ix": end[0],
+        "end_iy": end[1],
+        "decided": ep.decided,
+        "predicted": class_names[ep.predicted],
+        "correct": ep.predicted == true_idx,
+        "final_probability": ep.final_probability,
+        "moves": ep.moves,
+        "path_px": ep.path_px,
+        "clamps": ep.clamps,
+        "on_recorded": ep.clamps == 0,
+        "end_reason": ep.end_reason,
+        "steps": len(ep.steps),
+        "seed": config.seed,
+        "engine": config.engine,
+        "end_x_px": end_px[0],
+        "end_y_px": end_px[1],
+    }
 
 
 def _prepare_one(args: tuple[str, ViewPerceiver, float, str | None]) -> str:
@@ -300,9 +357,10 @@ def prepare_caches(
     )
 
 
-def _replay_one(args: tuple[str, ViewPerceiver, ReplayConfig, str | None]) -> GridReplay:
-    path, perceiver, config, cache_dir = args
-    return replay_grid(open_flight(path), perceiver, config, Path(cache_dir) if cache_dir else None)
+def _replay_one(args: tuple[str, ViewPerceiver, ReplayConfig, str | None, Any]) -> GridReplay:
+    path, perceiver, config, cache_dir, spec = args
+    folder = Path(cache_dir) if cache_dir else None
+    return replay_grid(open_flight(path), perceiver, config, folder, spec=spec)
 
 
 def replay(
@@ -313,15 +371,18 @@ def replay(
     cache_dir: Path | None = None,
     workers: int | Executor = 1,
     progress: Callable[[str], None] | None = None,
+    specs: dict[str, Any] | None = None,
 ) -> tuple[pd.DataFrame, list[GridReplay]]:
     """Replay every grid, one task per grid; return the results table (rows sorted by
     flight, episode) and the grids' episodes in flight order.
 
     Args:
         workers: Processes (a local pool) or an :class:`~avlogs.executor.Executor`.
+        specs: Flight id → flight spec of simulated grids (the closed-loop engine).
 
     Raises:
-        ReplayError: No flights, a flight that is not a grid scan, mismatched classes.
+        ReplayError: No flights, a flight that is not a grid scan, mismatched classes,
+            or (closed loop) a grid whose scene cannot be rebuilt.
     """
     if not flights:
         raise ReplayError(
@@ -334,12 +395,19 @@ def replay(
         if f.meta is None or f.meta.kind is not FlightKind.GRID_SCAN:
             kind = f.meta.kind.value if f.meta else "not an avlogs flight"
             raise ReplayError(f"{p} is not a grid scan (kind: {kind}); replay needs grid scans.")
+        if config.engine == "closed-loop" and f.meta.flight_id not in (specs or {}):
+            raise ReplayError(
+                f"{p} cannot be flown in closed loop: its scene cannot be rebuilt ({why(f)});"
+                " closed loop needs a simulated grid scan of a manifest. Use --engine replay."
+            )
         if f.meta.label not in perceiver.class_names:
             raise ReplayError(
                 f"Flight {p} shows a {f.meta.label!r}, which the model does not know; its"
                 f" classes are {list(perceiver.class_names)}."
             )
-    jobs = [(str(p), perceiver, config, str(cache_dir) if cache_dir else None) for p in flights]
+    folder = str(cache_dir) if cache_dir else None
+    specs = specs or {}
+    jobs = [(str(p), perceiver, config, folder, specs.get(_flight_id(p))) for p in flights]
     results = executor.map(
         _replay_one,
         jobs,
@@ -351,69 +419,13 @@ def replay(
     return table, results
 
 
-def save_episode(
-    path: Path,
-    flight: Flight,
-    index: ViewIndex,
-    episode: Episode,
-    class_names: Sequence[str],
-    config: ReplayConfig,
-    episode_number: int,
-) -> Path:
-    """Write an episode as a flight log (kind ``episode``, :mod:`avlogs.io.episode`): the
-    views it saw, the poses of their cells, requested and executed steps, probabilities,
-    regions, decision.
+def why(flight: Flight) -> str:
+    """Why a grid's scene cannot be rebuilt."""
+    if flight.meta is not None and flight.meta.source.value != "sim":
+        return f"it is a real flight, source {flight.meta.source.value!r}"
+    return "its flight id is in no manifest entry given"
 
-    Raises:
-        ReplayError: The flight is not an avlogs grid scan (no metadata).
-    """
-    src = flight.meta
-    if src is None:
-        raise ReplayError(f"{flight.path} has no avlogs metadata; cannot save its episodes.")
-    meta = replace(
-        src,
-        flight_id=f"{src.flight_id}-{config.mode}-{episode_number:04d}",
-        kind=FlightKind.EPISODE,
-        generator="avlogs replay",
-        generator_version=__version__,
-        seed=config.seed,
-        extra={},
-    )
-    t0 = flight.summary.start_ns
-    steps: list[EpisodeStep] = []
-    frames: list[bytes] = []
-    for k, step in enumerate(episode.steps):
-        frame = flight.frame_at(step.log_time_ns, decode=False)
-        frames.append(frame.data)
-        orient = frame.pose.orientation_xyzw if frame.pose else (0.0, 0.0, 0.0, 1.0)
-        req = step.requested
-        steps.append(
-            EpisodeStep(
-                index=k,
-                log_time_ns=t0 + k * STEP_NS,
-                cell=step.cell,
-                pose=Pose(index.grid.cell_position_m(*step.cell), orient),
-                probabilities=tuple(float(v) for v in step.probabilities),
-                region_px=step.region_px,
-                requested_steps=None if req is None else (req.steps_x, req.steps_y),
-                executed_cells=None if req is None else (step.executed_cells or (0, 0)),
-            )
-        )
-    names = tuple(class_names)
-    log = EpisodeLog(
-        meta=meta,
-        source_flight=src.flight_id,
-        mode=config.mode,
-        class_names=names,
-        steps=tuple(steps),
-        decision=EpisodeDecision(
-            decided=episode.decided,
-            predicted=names[episode.predicted],
-            probability=episode.final_probability,
-            end_reason=episode.end_reason,
-            threshold=config.episode.threshold,
-            moves=episode.moves,
-        ),
-        replay_config=config.to_dict(),
-    )
-    return write_episode(path, log, frames)
+
+def _flight_id(path: str | os.PathLike[str]) -> str:
+    meta = open_flight(path).meta
+    return meta.flight_id if meta else Path(path).stem

@@ -86,7 +86,7 @@ def _view_rotation(
     return look_at_rotation(-fwd, np.zeros(3), roll_rad)
 
 
-class _Sensor:
+class Sensor:
     """Distortion, noise and JPEG encoding of rendered frames (one per flight)."""
 
     def __init__(self, camera: CameraModel, capture: CaptureConfig, rng: np.random.Generator):
@@ -204,7 +204,7 @@ def generate_flight(
     instance = build_instance(spec.label, spec.instance_index, spec.instance_seed)
     scene = build_scene(instance, spec.seed, camera, spec.scene)
     rng = np.random.default_rng([spec.seed, 0xF11647])
-    sensor = _Sensor(camera, spec.capture, rng)
+    sensor = Sensor(camera, spec.capture, rng)
     grid = build_grid_spec(scene, spec.grid, camera) if spec.grid is not None else None
     extra = {
         "instance_seed": str(spec.instance_seed),

@@ -65,6 +65,26 @@ def test_pipeline_resumes(tiny_pipeline: Path, capsys):
     assert "replay: running" in err and "report: running" in err
 
 
+def test_replay_closed_loop_cli(tiny_pipeline: Path, tmp_path: Path, capsys):
+    """``--engine closed-loop`` flies the tiny test grid, rebuilt from the manifest the run
+    was trained from: the same starts as the replay, an ``engine`` column."""
+    run = str(tiny_pipeline / "run")
+    out = tmp_path / "flown"
+    argv = ["replay", "--run", run, "--out", str(out), "--mode", "passive,active", "--quiet"]
+    assert main([*argv, "--episodes-per-grid", "10", "--engine", "closed-loop"]) == 0
+    capsys.readouterr()
+    flown = pd.read_parquet(out / "results.parquet")
+    assert set(flown["engine"]) == {"closed-loop"} and len(flown) == 20
+    replayed = pd.read_parquet(tiny_pipeline / "replay" / "results.parquet")
+    same = replayed[replayed["mode"].isin(["passive", "active"]) & (replayed["threshold"] == 0.9)]
+    cols = ["mode", "episode", "start_ix", "start_iy"]
+    got = flown.sort_values(["mode", "episode"])[cols].reset_index(drop=True)
+    assert got.equals(same.sort_values(["mode", "episode"])[cols].reset_index(drop=True))
+    assert json.loads((out / "config.json").read_text())["replay"][0]["engine"] == "closed-loop"
+    assert main([*argv, "--engine", "closed-loop", "--save-episodes", "1"]) == 2
+    assert "not available with --engine closed-loop" in _err(capsys)
+
+
 def _err(capsys) -> str:
     err = capsys.readouterr().err
     assert err.startswith("error: ") and "Traceback" not in err

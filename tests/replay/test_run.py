@@ -18,8 +18,9 @@ from avlogs.io import make_rosbag2_folder, open_flight, schema
 from avlogs.models import CnnConfig, FastClassifier, build_model
 from avlogs.perception import PerceptionConfig
 from avlogs.replay.engine import EpisodeConfig
+from avlogs.replay.episodes import save_episode
 from avlogs.replay.index import build_view_index, index_path, load_or_build_view_index
-from avlogs.replay.run import RESULT_COLUMNS, ReplayConfig, replay, save_episode
+from avlogs.replay.run import RESULT_COLUMNS, ReplayConfig, replay
 from avlogs.replay.views import ViewPerceiver
 
 CFG = ReplayConfig(

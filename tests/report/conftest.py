@@ -14,9 +14,10 @@ from avlogs.io import open_flight
 from avlogs.models import CnnConfig, FastClassifier, build_model
 from avlogs.perception import PerceptionConfig
 from avlogs.replay.engine import EpisodeConfig
+from avlogs.replay.episodes import save_episode
 from avlogs.replay.index import build_view_index
 from avlogs.replay.results import save_results
-from avlogs.replay.run import RESULT_COLUMNS, ReplayConfig, replay, save_episode
+from avlogs.replay.run import RESULT_COLUMNS, ReplayConfig, replay
 from avlogs.replay.views import ViewPerceiver
 from tests.conftest import render_grid_and_free
 

@@ -16,8 +16,9 @@ from avlogs.io import open_flight
 from avlogs.models import CnnConfig, FastClassifier, build_model
 from avlogs.perception import PerceptionConfig
 from avlogs.replay.engine import EpisodeConfig
+from avlogs.replay.episodes import save_episode
 from avlogs.replay.index import build_view_index
-from avlogs.replay.run import ReplayConfig, replay, save_episode
+from avlogs.replay.run import ReplayConfig, replay
 from avlogs.replay.views import ViewPerceiver
 from tests.conftest import render_grid_and_free
 

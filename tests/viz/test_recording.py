@@ -258,8 +258,9 @@ def test_an_episode_without_moves_is_not_missing_perception_data(sim_flights, tm
     from avlogs.models import CnnConfig, FastClassifier, build_model
     from avlogs.perception import PerceptionConfig
     from avlogs.replay.engine import EpisodeConfig
+    from avlogs.replay.episodes import save_episode
     from avlogs.replay.index import build_view_index
-    from avlogs.replay.run import ReplayConfig, replay, save_episode
+    from avlogs.replay.run import ReplayConfig, replay
     from avlogs.replay.views import ViewPerceiver
 
     cfg = ReplayConfig(mode="passive", episode=EpisodeConfig(threshold=0.3), episodes_per_grid=2)
