@@ -1,8 +1,9 @@
 """``avlogs pipeline --preset demo --out runs/demo``: the whole experiment in one command.
 
 Stages: simulate (or regenerate the committed manifest) → train → offline eval →
-passive / active / random / oracle replays (with an active threshold sweep) → report →
-a rerun recording of a few episodes. Each stage runs the same code as its own verb and
+passive / active / random / oracle replays (with an active threshold sweep) → the first
+episodes of each grid flown in closed loop (passive, active) → report (with the replay
+fidelity) → a rerun recording of a few episodes. Each stage runs the same code as its own verb and
 records a marker ``OUT/.stages/NAME.json`` holding the key of its inputs; a rerun skips
 every stage whose marker matches and whose outputs exist, so an interrupted pipeline
 resumes where it stopped (training itself resumes from its last complete epoch).
@@ -98,12 +99,24 @@ def run(args: argparse.Namespace) -> int:
     replay += [*_argv("--save-episodes", preset["save_episodes"]), *q]
     results = replay_dir / "results.parquet"
     run_stage(ctx, "replay", replay_key, [results], lambda: run_verb_in_process(replay))
+    # The first episodes of each grid flown in closed loop: the report's replay fidelity.
+    flown_dir, k = out / "closed-loop", preset["closed_loop_episodes"]
+    flown = _argv("replay", "--run", run_dir, "--manifest", used_manifest, "--root", data)
+    flown += _argv(
+        "--out", flown_dir, "--mode", "passive,active", "--threshold", preset["threshold"]
+    )
+    flown += _argv("--episodes-per-grid", preset["episodes_per_grid"], "--only-first", k)
+    flown += [*_argv("--engine", "closed-loop", "--workers", args.workers), *q]
+    flown_key = {**replay_key, "closed_loop_episodes": k}
+    flown_out = [flown_dir / "results.parquet"]
+    run_stage(ctx, "closed-loop", flown_key, flown_out, lambda: run_verb_in_process(flown))
     report_dir = out / "report"
     title = f"avlogs {args.preset} pipeline"
-    report = _argv("report", replay_dir, "--out", report_dir, "--bootstrap", preset["bootstrap"])
+    report = _argv("report", replay_dir, flown_dir, "--out", report_dir)
+    report += _argv("--bootstrap", preset["bootstrap"])
     report += ["--title", title]
     page = report_dir / "report.html"
-    run_stage(ctx, "report", replay_key, [page], lambda: run_verb_in_process(report))
+    run_stage(ctx, "report", flown_key, [page], lambda: run_verb_in_process(report))
     rrd = report_dir / "episodes.rrd"
     episodes = sorted((replay_dir / "episodes").glob("*-active-*.mcap"))
     if not args.no_view and episodes:

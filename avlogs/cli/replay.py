@@ -61,6 +61,7 @@ def add_parser(sub: Any) -> None:
     p.add_argument("--save-episodes", type=int, default=0, metavar="K")
     engines = ["replay", "closed-loop"]
     help_engine = "answer moves with the logged views, or fly them in the simulator"
+    p.add_argument("--only-first", type=int, default=None, metavar="N", help="of each grid")
     p.add_argument("--engine", choices=engines, default="replay", help=help_engine)
     p.add_argument(
         "--motion-noise-px",
@@ -108,6 +109,7 @@ def run(args: argparse.Namespace) -> int:
         tolerance=args.tolerance,
         engine=args.engine,
         motion_noise_px=args.motion_noise_px,
+        only_first=args.only_first,
     )
     experiment = Experiment(
         modes=cast(Any, tuple(m.strip() for m in args.mode.split(",") if m.strip())),

@@ -36,6 +36,7 @@ PIPELINE_PRESETS: Final[dict[str, dict[str, Any]]] = {
         "sweep": (0.5, 0.7, 0.9),
         "save_episodes": 2,
         "bootstrap": 200,
+        "closed_loop_episodes": 2,
     },
     "demo": {
         "dataset": "manifest",
@@ -44,6 +45,7 @@ PIPELINE_PRESETS: Final[dict[str, dict[str, Any]]] = {
         "sweep": (0.5, 0.6, 0.7, 0.8, 0.9, 0.95),
         "save_episodes": 3,
         "bootstrap": 2000,
+        "closed_loop_episodes": 4,
     },
     "paper": {
         "dataset": "preset",
@@ -52,6 +54,7 @@ PIPELINE_PRESETS: Final[dict[str, dict[str, Any]]] = {
         "sweep": (0.5, 0.7, 0.8, 0.9, 0.95, 0.99),
         "save_episodes": 5,
         "bootstrap": 2000,
+        "closed_loop_episodes": 4,
     },
 }
 

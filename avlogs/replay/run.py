@@ -110,6 +110,8 @@ class ReplayConfig:
             simulator, :mod:`avlogs.replay.closed_loop`).
         motion_noise_px: Closed loop only: σ of the actuation noise per axis and move,
             in image pixels.
+        only_first: Run only the first N of each grid's ``episodes_per_grid`` episodes
+            (their start cells and seeds are those of the full set, so they pair with it).
     """
 
     mode: Mode = "active"
@@ -122,8 +124,11 @@ class ReplayConfig:
     tolerance: float = 0.3
     engine: Engine = "replay"
     motion_noise_px: float = 0.0
+    only_first: int | None = None
 
     def __post_init__(self) -> None:
+        if self.only_first is not None and self.only_first < 1:
+            raise ReplayError(f"--only-first must be >= 1, got {self.only_first}.")
         if self.engine not in ENGINES:
             raise ReplayError(f"engine must be one of {list(ENGINES)}, got {self.engine!r}.")
         if not (math.isfinite(self.motion_noise_px) and self.motion_noise_px >= 0):
@@ -173,7 +178,8 @@ def start_cells(
         )
     n = config.episodes_per_grid
     picks = rng.choice(len(cand), size=n, replace=n > len(cand))
-    return [cand[int(i)] for i in picks]
+    starts = [cand[int(i)] for i in picks]
+    return starts if config.only_first is None else starts[: config.only_first]
 
 
 def make_controller(

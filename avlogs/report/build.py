@@ -29,6 +29,7 @@ from avlogs.eval.episodes import (
     threshold_sweep,
     unknown_classes,
 )
+from avlogs.eval.fidelity import replay_fidelity
 from avlogs.eval.figures import plot_training_curves
 from avlogs.eval.metrics import classification_table
 from avlogs.io.atomic import write_atomic
@@ -133,6 +134,15 @@ def build_report(
     """
     dirs = [Path(d) for d in results_dirs]
     results, cfg = _load_all(dirs)
+    # Closed-loop episodes are compared with the replayed ones (replay fidelity); the
+    # tables, confusions and sweep show the replay (or the closed loop when alone).
+    engine = results["engine"] if "engine" in results else pd.Series("replay", results.index)
+    flown = results[engine == "closed-loop"]
+    if len(flown) < len(results):
+        results = results[engine != "closed-loop"]
+    fidelity = None
+    if len(flown) > 0 and "closed-loop" not in set(results.get("engine", ())):
+        fidelity = replay_fidelity(results, flown, n_boot=n_boot)
     class_names = list(cfg["class_names"])
     run = Path(run_dir) if run_dir is not None else Path(cfg["run"])
     folder = Path(out)
@@ -211,6 +221,7 @@ def build_report(
         "per_class_recall": {m: t["recall"].to_dict() for m, t in per_class.items()},
         "end_reasons": reasons,
         "sweep": None if sweep is None else sweep.to_dict(orient="records"),
+        "fidelity": fidelity,
         "modes": {m: asdict(s) for m, s in summaries.items()},
         "figures": {k: v.name for k, v in figures.items()},
         "results": [str(d) for d in dirs],

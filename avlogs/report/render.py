@@ -64,6 +64,7 @@ class ReportPage:
     per_class: Table
     reasons: Table
     sweep: Table | None
+    fidelity: Table | None = None
 
 
 def _fmt_pct(x: float | None) -> str:
@@ -91,6 +92,22 @@ _ACCURACY: Final[tuple[_Column, ...]] = (
     ("mean moves", lambda r: _fmt_num(r["mean_moves"])),
     ("fidelity", lambda r: _fmt_pct(r["fidelity"])),
     ("paper", lambda r: _fmt_pct(r["paper"])),
+)
+
+_FIDELITY: Final[tuple[_Column, ...]] = (
+    ("mode", lambda r: str(r["mode"])),
+    ("episodes", lambda r: str(r["episodes"])),
+    ("grids", lambda r: str(r["flights"])),
+    ("replay", lambda r: _fmt_pct(r["replay_accuracy"])),
+    ("closed loop", lambda r: _fmt_pct(r["closed_loop_accuracy"])),
+    (
+        "replay − closed loop (95% CI)",
+        lambda r: f"{100 * r['difference']:+.1f} ({100 * r['ci_low']:+.1f} to"
+        f" {100 * r['ci_high']:+.1f})",
+    ),
+    ("same decision", lambda r: _fmt_pct(r["same_decision"])),
+    ("same class", lambda r: _fmt_pct(r["same_class"])),
+    ("end divergence", lambda r: f"{r['end_divergence_px']:.1f} px"),
 )
 
 _SWEEP: Final[tuple[_Column, ...]] = (
@@ -162,6 +179,11 @@ def build_page(
             tuple((m, *(str(n.get(k, 0)) for k in all_reasons)) for m, n in reasons.items()),
         ),
         sweep=None if sweep is None else _table(sweep, _SWEEP),
+        fidelity=(
+            None
+            if not summary.get("fidelity")
+            else _table(pd.DataFrame(summary["fidelity"]), _FIDELITY)
+        ),
     )
 
 

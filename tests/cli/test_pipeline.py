@@ -33,6 +33,11 @@ def test_pipeline_outputs(tiny_pipeline: Path):
     modes = [r["mode"] for r in summary["accuracy"]]
     assert modes == ["offline", "passive", "active", "random", "oracle"]
     assert summary["sweep"] and len(summary["sweep"]) == 3  # 0.5, 0.7 and the main 0.9
+    fidelity = {r["mode"]: r for r in summary["fidelity"]}
+    assert set(fidelity) == {"passive", "active"}
+    assert all(r["episodes"] == 2 and 0 <= r["same_class"] <= 1 for r in fidelity.values())
+    assert fidelity["passive"]["end_divergence_px"] == 0.0  # passive never moves
+    assert "Replay fidelity" in (report / "report.md").read_text()
     html = (report / "report.html").read_text()
     assert "data:image/png;base64," in html and "<table>" in html  # self-contained
     table = pd.read_parquet(tiny_pipeline / "replay" / "results.parquet")
@@ -53,7 +58,7 @@ def test_pipeline_resumes(tiny_pipeline: Path, capsys):
         main(["pipeline", "--preset", "tiny", "--out", str(tiny_pipeline), "--workers", "1"]) == 0
     )
     err = capsys.readouterr().err
-    assert err.count("done already (skipped)") == 6
+    assert err.count("done already (skipped)") == 7
     # Lose the replay's outputs (as if it was killed): only replay and what follows rerun.
     shutil.rmtree(tiny_pipeline / "replay")
     (tiny_pipeline / ".stages" / "report.json").unlink()
