@@ -1,5 +1,6 @@
-"""Replay speed: episodes/s with the perception cache vs without, and linearity in the
-number of episodes (1x, 10x, 100x), in one run.
+"""Replay speed: episodes/s with the perception cache vs without, linearity in the
+number of episodes (1x, 10x, 100x), and closed-loop flight's cost per episode step
+beside the cached replay's, in one run.
 
 A simulated mug grid (the real renderer) and the paper's CNN (random weights: speed does
 not depend on them) behind the real perception pipeline. The cache is built once
@@ -70,10 +71,18 @@ def main() -> None:
         )
         replay([path], perceiver, base, cache_dir=cache)  # builds and saves the cache
 
+        steps: dict[str, int] = {}
+
         def run(n: int, cached: bool) -> None:
-            replay(
+            table, _ = replay(
                 [path], perceiver, replace(base, episodes_per_grid=n, cache=cached), cache_dir=cache
             )
+            steps[f"{cached}-{n}"] = int(table["steps"].sum())
+
+        def fly(n: int) -> None:
+            cfg = replace(base, episodes_per_grid=n, engine="closed-loop")
+            table, _ = replay([path], perceiver, cfg, specs={"bench-grid": spec})
+            steps[f"flown-{n}"] = int(table["steps"].sum())
 
         t = interleave(
             {
@@ -81,6 +90,7 @@ def main() -> None:
                 "cached_1x": lambda: run(n1, True),
                 "cached_10x": lambda: run(10 * n1, True),
                 "cached_100x": lambda: run(100 * n1, True),
+                "closed_loop_1x": lambda: fly(n1),
             },
             repeats=1 if args.quick else 3,
             warmup=0 if args.quick else 1,
@@ -103,6 +113,10 @@ def main() -> None:
     per_ep_10 = (median(t["cached_10x"]) - median(t["cached_1x"])) / (9 * n1)
     per_ep_100 = (median(t["cached_100x"]) - median(t["cached_10x"])) / (90 * n1)
     lin = per_ep_100 / per_ep_10
+    # Closed loop renders and perceives every step (a fresh scene per call, so the
+    # scene build is in it); the replay's steps are look-ups.
+    flown_step = median(t["closed_loop_1x"]) / steps[f"flown-{n1}"]
+    replay_step = median(t["cached_100x"]) / steps[f"True-{100 * n1}"]
     rows = [
         Row(
             f"replay episodes/s, cached vs uncached ({index.grid.cell_count} cells)",
@@ -126,6 +140,14 @@ def main() -> None:
             "",
             None,
             "",
+            None,
+        ),
+        Row(
+            "closed-loop cost per episode step (render + perceive) vs cached replay",
+            f"{flown_step * 1e3:.1f} ms",
+            f"{replay_step * 1e6:.1f} µs",
+            flown_step / replay_step,
+            "report",
             None,
         ),
         Row(

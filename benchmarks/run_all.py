@@ -31,6 +31,9 @@ from _harness import (  # noqa: E402
     results_dir,
 )
 
+#: Experiments (minutes long, needing a trained run) that run only when named.
+EXPERIMENTS = ("fidelity",)
+
 
 def scripts() -> list[Path]:
     return sorted(
@@ -52,7 +55,11 @@ def main() -> int:
     args = ap.parse_args()
     if args.results is not None:
         os.environ[RESULTS_ENV] = str(args.results.resolve())  # the scripts inherit it
-    chosen = [p for p in scripts() if not args.names or p.stem in args.names]
+    chosen = [
+        p
+        for p in scripts()
+        if p.stem in args.names or (not args.names and p.stem not in EXPERIMENTS)
+    ]
     rows: list[Row] = []
     failed: list[str] = []
     for script in chosen:

@@ -45,7 +45,7 @@ PIPELINE_PRESETS: Final[dict[str, dict[str, Any]]] = {
         "sweep": (0.5, 0.6, 0.7, 0.8, 0.9, 0.95),
         "save_episodes": 3,
         "bootstrap": 2000,
-        "closed_loop_episodes": 4,
+        "closed_loop_episodes": 12,
     },
     "paper": {
         "dataset": "preset",
