@@ -76,7 +76,8 @@ class EpisodeStep:
         region_px: Salient region's centre (x, y) in full-frame pixels, or None.
         requested_steps: The controller's move in image steps (x right, y down), or None
             on the last step.
-        executed_cells: The lattice move executed for it, in cells, or None.
+        executed_cells: The lattice move executed for it, in cells (fractional for a
+            closed-loop flight), or None.
     """
 
     index: int
@@ -86,7 +87,7 @@ class EpisodeStep:
     probabilities: tuple[float, ...] = ()
     region_px: tuple[float, float] | None = None
     requested_steps: tuple[float, float] | None = None
-    executed_cells: tuple[int, int] | None = None
+    executed_cells: tuple[float, float] | None = None
 
 
 @dataclass(frozen=True, slots=True)
@@ -301,7 +302,7 @@ def read_episode(source: Flight | str | os.PathLike[str]) -> EpisodeLog:
         elif topic == s.TOPIC_STEP_CMD:
             rec["requested_steps"] = (float(msg.vector.x), float(msg.vector.y))
         elif topic == s.TOPIC_STEP_EXEC:
-            rec["executed_cells"] = (round(msg.vector.x), round(msg.vector.y))
+            rec["executed_cells"] = (float(msg.vector.x), float(msg.vector.y))
     grid = meta.grid
     steps: list[EpisodeStep] = []
     pose_topic = s.TOPIC_POSE if flight.summary.topic(s.TOPIC_POSE) else None

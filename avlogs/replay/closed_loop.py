@@ -188,7 +188,12 @@ class RenderedViews:
 
 
 def fly_grid(
-    flight: Flight, perceiver: ViewPerceiver, config: ReplayConfig, spec: Any
+    flight: Flight,
+    perceiver: ViewPerceiver,
+    config: ReplayConfig,
+    spec: Any,
+    *,
+    keep_views: int = 0,
 ) -> GridReplay:
     """Fly ``config.episodes_per_grid`` episodes on a simulated grid's plane in closed
     loop: same start cells, controllers and seeds as :func:`~avlogs.replay.run.replay_grid`.
@@ -198,6 +203,7 @@ def fly_grid(
         perceiver: Perception of a view.
         config: The :class:`~avlogs.replay.run.ReplayConfig` (engine ``closed-loop``).
         spec: The grid's flight spec (``avlogs.sim`` ``FlightSpec``).
+        keep_views: Keep the rendered views (JPEG, position) of this many first episodes.
 
     Returns:
         A :class:`~avlogs.replay.run.GridReplay` whose rows have engine ``closed-loop``.
@@ -233,6 +239,7 @@ def fly_grid(
     controller = make_controller(config)
     rows: list[dict[str, Any]] = []
     episodes: list[Episode] = []
+    kept: dict[int, tuple[bytes, tuple[float, float]]] = {}
     try:
         for i, start in enumerate(starts):
             noise = np.random.default_rng([*seq, i, _NOISE_SALT])
@@ -247,6 +254,9 @@ def fly_grid(
                 centre,
             )
             episodes.append(ep)
+            if i < keep_views:
+                for st in ep.steps:
+                    kept[st.log_time_ns] = (views.jpeg(st.log_time_ns), plane.coordinates(st.cell))
             xc, yc = plane.coordinates(ep.steps[-1].cell)
             end_px = lattice.position_px(ep.steps[-1].cell)
             rows.append(
@@ -264,4 +274,4 @@ def fly_grid(
             )
     finally:
         views.close()
-    return GridReplay(index.flight_id, tuple(rows), tuple(episodes))
+    return GridReplay(index.flight_id, tuple(rows), tuple(episodes), kept)

@@ -8,7 +8,7 @@ requested and executed moves, probabilities, regions and the decision.
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from dataclasses import replace
 from pathlib import Path
 
@@ -32,13 +32,20 @@ def save_episode(
     class_names: Sequence[str],
     config: ReplayConfig,
     episode_number: int,
+    views: Mapping[int, tuple[bytes, tuple[float, float]]] | None = None,
 ) -> Path:
     """Write an episode as a flight log (kind ``episode``, :mod:`avlogs.io.episode`): the
     views it saw, the poses of their cells, requested and executed steps, probabilities,
     regions, decision.
 
+    Args:
+        views: For a closed-loop episode, its rendered views (view id → JPEG and
+            position in logged-cell coordinates, :attr:`GridReplay.views`); executed
+            moves are then written in (fractional) logged cells.
+
     Raises:
-        ReplayError: The flight is not an avlogs grid scan (no metadata).
+        ReplayError: The flight is not an avlogs grid scan (no metadata), or a
+            closed-loop view was not kept.
     """
     src = flight.meta
     if src is None:
@@ -55,21 +62,40 @@ def save_episode(
     t0 = flight.summary.start_ns
     steps: list[EpisodeStep] = []
     frames: list[bytes] = []
+    grid = index.grid
+    logged = next(iter(index.views.values()))[0]
     for k, step in enumerate(episode.steps):
-        frame = flight.frame_at(step.log_time_ns, decode=False)
-        frames.append(frame.data)
-        orient = frame.pose.orientation_xyzw if frame.pose else (0.0, 0.0, 0.0, 1.0)
         req = step.requested
+        executed: tuple[float, float] | None = None
+        if req is not None:
+            executed = tuple(float(v) for v in (step.executed_cells or (0, 0)))  # type: ignore[assignment]
+        if views is None:
+            frame = flight.frame_at(step.log_time_ns, decode=False)
+            data, (xc, yc) = frame.data, (float(step.cell[0]), float(step.cell[1]))
+        else:
+            if step.log_time_ns not in views:
+                raise ReplayError(
+                    f"View {step.log_time_ns} of a closed-loop episode was not kept; replay"
+                    " with keep_views covering the episodes to save."
+                )
+            data, (xc, yc) = views[step.log_time_ns]
+            frame = flight.frame_at(logged, decode=False)  # the grid's camera orientation
+            if executed is not None:  # steps → cells, as the viewer draws them
+                ratio = config.episode.step_px / grid.cell_shift_px(meta.camera.fx_px)
+                ratio_y = config.episode.step_px / grid.cell_shift_px(meta.camera.fy_px)
+                executed = (executed[0] * ratio, executed[1] * ratio_y)
+        frames.append(data)
+        orient = frame.pose.orientation_xyzw if frame.pose else (0.0, 0.0, 0.0, 1.0)
         steps.append(
             EpisodeStep(
                 index=k,
                 log_time_ns=t0 + k * STEP_NS,
-                cell=step.cell,
-                pose=Pose(index.grid.cell_position_m(*step.cell), orient),
+                cell=(round(xc), round(yc)),
+                pose=Pose(grid.cell_position_m(xc, yc), orient),
                 probabilities=tuple(float(v) for v in step.probabilities),
                 region_px=step.region_px,
                 requested_steps=None if req is None else (req.steps_x, req.steps_y),
-                executed_cells=None if req is None else (step.executed_cells or (0, 0)),
+                executed_cells=executed,
             )
         )
     names = tuple(class_names)

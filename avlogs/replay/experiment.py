@@ -180,11 +180,6 @@ def run_experiment(
     base = experiment.base
     specs: dict[str, Any] | None = None
     if base.engine == "closed-loop":
-        if experiment.save_episodes > 0:
-            raise ConfigError(
-                "--save-episodes is not available with --engine closed-loop yet; save"
-                " episodes from a replay (--engine replay)."
-            )
         specs = grid_specs(manifest or load_run_config(run_dir)["data"]["manifest"])
     if base.cache and base.engine == "replay":
         prepare_caches(
@@ -208,6 +203,7 @@ def run_experiment(
             cache_dir=cache,
             workers=1 if in_process else workers,
             specs=specs,
+            keep_views=experiment.save_episodes,
         )
         tables.append(table)
         grids_by_mode.setdefault(cfg.mode, list(grids))
@@ -265,6 +261,7 @@ def _save_episodes(
         for k, i in order[:count]:
             g = grids[i]
             path = folder / f"{g.flight_id}-{mode}-{k:04d}.mcap"
-            save_episode(path, opened[i], indexes[i], g.episodes[k], class_names, cfg, k)
+            views = g.views or None  # closed loop: the rendered views
+            save_episode(path, opened[i], indexes[i], g.episodes[k], class_names, cfg, k, views)
             paths.append(path)
     return paths

@@ -200,11 +200,16 @@ def make_controller(
 
 @dataclass(frozen=True, slots=True, eq=False)
 class GridReplay:
-    """The episodes of one grid and their table rows."""
+    """The episodes of one grid and their table rows.
+
+    ``views`` holds, for a closed-loop flight, the rendered views of its first episodes
+    (view id → JPEG and position in logged-cell coordinates), to save them as logs.
+    """
 
     flight_id: str
     rows: tuple[dict[str, Any], ...]
     episodes: tuple[Episode, ...]
+    views: dict[int, tuple[bytes, tuple[float, float]]] = field(default_factory=dict)
 
 
 def _check_classes(index: ViewIndex, class_names: Sequence[str], path: Path) -> int:
@@ -223,17 +228,19 @@ def replay_grid(
     cache_dir: Path | None = None,
     progress: Callable[[int, int], None] | None = None,
     spec: Any = None,
+    keep_views: int = 0,
 ) -> GridReplay:
     """Run ``config.episodes_per_grid`` episodes on one grid-scan flight.
 
     Args:
         spec: The grid's flight spec (``avlogs.sim`` ``FlightSpec``), needed by the
             closed-loop engine to rebuild the scene.
+        keep_views: Closed loop: keep the rendered views of this many first episodes.
     """
     if config.engine == "closed-loop":
         from avlogs.replay.closed_loop import fly_grid
 
-        return fly_grid(flight, perceiver, config, spec)
+        return fly_grid(flight, perceiver, config, spec, keep_views=keep_views)
     index = load_or_build_view_index(flight, tolerance=config.tolerance)
     true_idx = _check_classes(index, perceiver.class_names, flight.path)
     camera = flight.meta.camera if flight.meta else None
@@ -363,10 +370,12 @@ def prepare_caches(
     )
 
 
-def _replay_one(args: tuple[str, ViewPerceiver, ReplayConfig, str | None, Any]) -> GridReplay:
-    path, perceiver, config, cache_dir, spec = args
+def _replay_one(
+    args: tuple[str, ViewPerceiver, ReplayConfig, str | None, Any, int],
+) -> GridReplay:
+    path, perceiver, config, cache_dir, spec, keep = args
     folder = Path(cache_dir) if cache_dir else None
-    return replay_grid(open_flight(path), perceiver, config, folder, spec=spec)
+    return replay_grid(open_flight(path), perceiver, config, folder, spec=spec, keep_views=keep)
 
 
 def replay(
@@ -378,6 +387,7 @@ def replay(
     workers: int | Executor = 1,
     progress: Callable[[str], None] | None = None,
     specs: dict[str, Any] | None = None,
+    keep_views: int = 0,
 ) -> tuple[pd.DataFrame, list[GridReplay]]:
     """Replay every grid, one task per grid; return the results table (rows sorted by
     flight, episode) and the grids' episodes in flight order.
@@ -385,6 +395,7 @@ def replay(
     Args:
         workers: Processes (a local pool) or an :class:`~avlogs.executor.Executor`.
         specs: Flight id → flight spec of simulated grids (the closed-loop engine).
+        keep_views: Closed loop: keep the rendered views of each grid's first episodes.
 
     Raises:
         ReplayError: No flights, a flight that is not a grid scan, mismatched classes,
@@ -413,7 +424,9 @@ def replay(
             )
     folder = str(cache_dir) if cache_dir else None
     specs = specs or {}
-    jobs = [(str(p), perceiver, config, folder, specs.get(_flight_id(p))) for p in flights]
+    jobs = [
+        (str(p), perceiver, config, folder, specs.get(_flight_id(p)), keep_views) for p in flights
+    ]
     results = executor.map(
         _replay_one,
         jobs,

@@ -12,6 +12,7 @@ import pandas as pd
 import pytest
 
 from avlogs.cli.main import main
+from avlogs.io.episode import read_episode
 
 RERUN = Path(sys.executable).with_name("rerun")
 
@@ -86,8 +87,23 @@ def test_replay_closed_loop_cli(tiny_pipeline: Path, tmp_path: Path, capsys):
     got = flown.sort_values(["mode", "episode"])[cols].reset_index(drop=True)
     assert got.equals(same.sort_values(["mode", "episode"])[cols].reset_index(drop=True))
     assert json.loads((out / "config.json").read_text())["replay"][0]["engine"] == "closed-loop"
-    assert main([*argv, "--engine", "closed-loop", "--save-episodes", "1"]) == 2
-    assert "not available with --engine closed-loop" in _err(capsys)
+    # Saved closed-loop episodes hold the rendered frames at the flown poses.
+    saved = tmp_path / "flown-saved"
+    argv2 = ["replay", "--run", run, "--out", str(saved), "--mode", "active", "--quiet"]
+    assert main([*argv2, "--engine", "closed-loop", "--save-episodes", "2"]) == 0
+    capsys.readouterr()
+    logs = sorted((saved / "episodes").glob("*-active-*.mcap"))
+    assert len(logs) == 2
+    ep = read_episode(logs[0])
+    assert ep.replay_config["engine"] == "closed-loop" and ep.decision is not None
+    flown_table = pd.read_parquet(saved / "results.parquet")
+    assert len(ep.steps) == int(flown_table.sort_values("episode")["steps"].iloc[0])
+    res = subprocess.run(
+        [str(RERUN), "rrd", "verify", str(saved / "episodes" / "episodes.rrd")],
+        capture_output=True,
+        check=False,
+    )
+    assert res.returncode == 0, res.stderr
 
 
 def _err(capsys) -> str:
