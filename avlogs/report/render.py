@@ -90,7 +90,7 @@ _ACCURACY: Final[tuple[_Column, ...]] = (
     ("flights", lambda r: str(r["flights"])),
     ("decided", lambda r: _fmt_pct(r["decided"])),
     ("mean moves", lambda r: _fmt_num(r["mean_moves"])),
-    ("fidelity", lambda r: _fmt_pct(r["fidelity"])),
+    ("on recorded views", lambda r: _fmt_pct(r["fidelity"])),
     ("paper", lambda r: _fmt_pct(r["paper"])),
 )
 
