@@ -294,7 +294,7 @@ def run_episode(
             else:
                 new_times = [times[visits.get(cell, 0) % len(times)]]
             observed = [views.view(t) for t in new_times]
-            log_time = new_times[0]
+            log_time = new_times[-1]  # the view whose regions the controller acts on
             visits[cell] = visits.get(cell, 0) + len(new_times)
             fused.extend(v.probabilities for v in observed)
             vp = observed[-1]

@@ -234,6 +234,17 @@ def test_passive_decides_at_start():
     assert ep.predicted == 0 and not ep.decided  # p = 0.5 at the edge
 
 
+def test_the_start_step_records_the_view_the_controller_acts_on():
+    """With the start cell's frames fused, the step's log time, probabilities and region
+    are those of its last frame (the one whose regions steer the first move)."""
+    views = SyntheticViews(noise=(0.2, 0.9, 0.7) + (0.5,) * 7)
+    idx = make_index(frames=3)
+    ep = run((1, 1), index=idx, views=views, controller=PassiveController())
+    first = ep.steps[0]
+    assert first.log_time_ns == idx.views[(1, 1)][-1]
+    assert first.probabilities[0] == pytest.approx(0.7)
+
+
 def test_passive_fuses_frames_at_start_cell():
     views = SyntheticViews(noise=(0.2, 0.9, 0.7) + (0.5,) * 7)
     idx = make_index(frames=3)
