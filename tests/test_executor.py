@@ -94,12 +94,15 @@ def test_ctrl_c_stops_the_workers(tmp_path: Path) -> None:
         line = proc.stdout.readline()
         if line.startswith("pid "):
             pids.append(int(line.split()[1]))
-    assert len(pids) == 2, "workers did not start"
+    assert len(pids) == 2, f"workers did not start: {pids}"
     proc.send_signal(signal.SIGINT)
     rest, _ = proc.communicate(timeout=30)
-    assert proc.returncode == 130 and "interrupted" in rest
-    time.sleep(0.5)
-    alive = [p for p in pids if Path(f"/proc/{p}").exists() and _running(p)]
+    assert proc.returncode == 130 and "interrupted" in rest, (proc.returncode, rest)
+    deadline = time.monotonic() + 15  # terminated workers may take a moment to go
+    alive = pids
+    while alive and time.monotonic() < deadline:
+        time.sleep(0.2)
+        alive = [p for p in pids if Path(f"/proc/{p}").exists() and _running(p)]
     for p in alive:
         os.kill(p, signal.SIGKILL)
     assert not alive, f"worker processes {alive} outlived the interrupted map"
