@@ -212,7 +212,8 @@ class GridReplay:
     views: dict[int, tuple[bytes, tuple[float, float]]] = field(default_factory=dict)
 
 
-def _check_classes(index: ViewIndex, class_names: Sequence[str], path: Path) -> int:
+def true_class_index(index: ViewIndex, class_names: Sequence[str], path: Path) -> int:
+    """The class index of the grid's object, or a ReplayError if the model lacks it."""
     if index.label not in class_names:
         raise ReplayError(
             f"Flight {path} shows a {index.label!r}, which the model does not know; its"
@@ -242,7 +243,7 @@ def replay_grid(
 
         return fly_grid(flight, perceiver, config, spec, keep_views=keep_views)
     index = load_or_build_view_index(flight, tolerance=config.tolerance)
-    true_idx = _check_classes(index, perceiver.class_names, flight.path)
+    true_idx = true_class_index(index, perceiver.class_names, flight.path)
     camera = flight.meta.camera if flight.meta else None
     if camera is None:
         raise ReplayError(f"{flight.path} has no camera model in its metadata.")
@@ -407,14 +408,16 @@ def replay(
         )
     executor = _executor(workers)
     # Check every flight up front, so a bad one fails before any work.
+    specs = specs or {}
+    ids: list[str] = []
     for p in flights:
         f = open_flight(p)
         if f.meta is None or f.meta.kind is not FlightKind.GRID_SCAN:
             kind = f.meta.kind.value if f.meta else "not an avlogs flight"
             raise ReplayError(f"{p} is not a grid scan (kind: {kind}); replay needs grid scans.")
-        if config.engine == "closed-loop" and f.meta.flight_id not in (specs or {}):
+        if config.engine == "closed-loop" and f.meta.flight_id not in specs:
             raise ReplayError(
-                f"{p} cannot be flown in closed loop: its scene cannot be rebuilt ({why(f)});"
+                f"{p} cannot be flown in closed loop: its scene cannot be rebuilt ({_why(f)});"
                 " closed loop needs a simulated grid scan of a manifest. Use --engine replay."
             )
         if f.meta.label not in perceiver.class_names:
@@ -422,10 +425,11 @@ def replay(
                 f"Flight {p} shows a {f.meta.label!r}, which the model does not know; its"
                 f" classes are {list(perceiver.class_names)}."
             )
+        ids.append(f.meta.flight_id)
     folder = str(cache_dir) if cache_dir else None
-    specs = specs or {}
     jobs = [
-        (str(p), perceiver, config, folder, specs.get(_flight_id(p)), keep_views) for p in flights
+        (str(p), perceiver, config, folder, specs.get(fid), keep_views)
+        for p, fid in zip(flights, ids, strict=True)
     ]
     results = executor.map(
         _replay_one,
@@ -438,13 +442,8 @@ def replay(
     return table, results
 
 
-def why(flight: Flight) -> str:
+def _why(flight: Flight) -> str:
     """Why a grid's scene cannot be rebuilt."""
     if flight.meta is not None and flight.meta.source.value != "sim":
         return f"it is a real flight, source {flight.meta.source.value!r}"
     return "its flight id is in no manifest entry given"
-
-
-def _flight_id(path: str | os.PathLike[str]) -> str:
-    meta = open_flight(path).meta
-    return meta.flight_id if meta else Path(path).stem
