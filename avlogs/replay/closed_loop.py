@@ -217,6 +217,7 @@ def fly_grid(
         episode_seed,
         make_controller,
         start_cells,
+        true_class_index,
     )
 
     if spec is None:
@@ -225,9 +226,7 @@ def fly_grid(
             " scene from (closed loop needs a simulated grid scan of a manifest)."
         )
     index = load_or_build_view_index(flight, tolerance=config.tolerance)
-    if index.label not in perceiver.class_names:
-        raise ReplayError(f"Flight {flight.path} shows a {index.label!r}, unknown to the model.")
-    true_idx = list(perceiver.class_names).index(index.label)
+    true_idx = true_class_index(index, perceiver.class_names, flight.path)
     camera = flight.meta.camera if flight.meta else None
     if camera is None:
         raise ReplayError(f"{flight.path} has no camera model in its metadata.")

@@ -63,12 +63,17 @@ def save_episode(
     steps: list[EpisodeStep] = []
     frames: list[bytes] = []
     grid = index.grid
-    logged = next(iter(index.views.values()))[0]
+    if views is not None:  # closed loop: the grid's camera orientation, cells per step
+        logged = flight.frame_at(next(iter(index.views.values()))[0], decode=False)
+        step_px = config.episode.step_px
+        per_step = (
+            step_px / grid.cell_shift_px(meta.camera.fx_px),
+            step_px / grid.cell_shift_px(meta.camera.fy_px),
+        )
     for k, step in enumerate(episode.steps):
         req = step.requested
-        executed: tuple[float, float] | None = None
-        if req is not None:
-            executed = tuple(float(v) for v in (step.executed_cells or (0, 0)))  # type: ignore[assignment]
+        ex = step.executed_cells or (0, 0)
+        executed = None if req is None else (float(ex[0]), float(ex[1]))
         if views is None:
             frame = flight.frame_at(step.log_time_ns, decode=False)
             data, (xc, yc) = frame.data, (float(step.cell[0]), float(step.cell[1]))
@@ -79,11 +84,9 @@ def save_episode(
                     " with keep_views covering the episodes to save."
                 )
             data, (xc, yc) = views[step.log_time_ns]
-            frame = flight.frame_at(logged, decode=False)  # the grid's camera orientation
+            frame = logged
             if executed is not None:  # steps → cells, as the viewer draws them
-                ratio = config.episode.step_px / grid.cell_shift_px(meta.camera.fx_px)
-                ratio_y = config.episode.step_px / grid.cell_shift_px(meta.camera.fy_px)
-                executed = (executed[0] * ratio, executed[1] * ratio_y)
+                executed = (executed[0] * per_step[0], executed[1] * per_step[1])
         frames.append(data)
         orient = frame.pose.orientation_xyzw if frame.pose else (0.0, 0.0, 0.0, 1.0)
         steps.append(
