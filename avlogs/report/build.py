@@ -138,10 +138,9 @@ def build_report(
     # tables, confusions and sweep show the replay (or the closed loop when alone).
     engine = results["engine"] if "engine" in results else pd.Series("replay", results.index)
     flown = results[engine == "closed-loop"]
-    if len(flown) < len(results):
-        results = results[engine != "closed-loop"]
     fidelity = None
-    if len(flown) > 0 and "closed-loop" not in set(results.get("engine", ())):
+    if 0 < len(flown) < len(results):  # both engines: report the replay, compare them
+        results = results[engine != "closed-loop"]
         fidelity = replay_fidelity(results, flown, n_boot=n_boot)
     class_names = list(cfg["class_names"])
     run = Path(run_dir) if run_dir is not None else Path(cfg["run"])
