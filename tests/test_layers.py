@@ -99,17 +99,17 @@ def test_checker_catches_an_upward_import(tmp_path: Path):
     ]
 
 
-@pytest.mark.parametrize("pair", [("perception", "sim"), ("sim", "perception")])
-def test_siblings_stay_independent(tmp_path: Path, pair: tuple[str, str]):
-    src, dst = pair
-    pkg = tmp_path / "avlogs"
-    (pkg / src).mkdir(parents=True)
-    (pkg / src / "__init__.py").write_text(f"import avlogs.{dst}\n")
-    assert upward_imports(pkg) == [f"avlogs.{src} imports avlogs.{dst}"]
-
-
-@pytest.mark.parametrize("pair", [("perception", "models"), ("sim", "models"), ("executor", "io")])
-def test_lower_layers_do_not_import_higher(tmp_path: Path, pair: tuple[str, str]):
+@pytest.mark.parametrize(
+    "pair",
+    [
+        ("perception", "sim"),  # siblings stay independent
+        ("sim", "perception"),
+        ("perception", "models"),  # a lower layer does not import a higher one
+        ("sim", "models"),
+        ("executor", "io"),
+    ],
+)
+def test_forbidden_imports_are_reported(tmp_path: Path, pair: tuple[str, str]):
     src, dst = pair
     pkg = tmp_path / "avlogs"
     (pkg / src).mkdir(parents=True)
