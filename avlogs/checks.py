@@ -1,16 +1,19 @@
 """Checks of config fields, shared by every layer's ``__post_init__``.
 
-:func:`check_number` raises the caller's error class with one message shape:
-``Owner.field must be <what>, got <value>.`` Numbers are refused when they are bools,
-NaN or infinite; integers (``integer=True``) when they are not ``int``.
+:func:`check_number` and :func:`check_choice` raise the caller's error class with one
+message shape: ``Owner.field must be <what>, got <value>.`` Numbers are refused when they
+are bools, NaN or infinite; integers (``integer=True``) when they are not ``int``; a
+choice when it is not one of the allowed values, of the same type (``4.0`` is not the
+int ``4``, ``True`` is not ``1``).
 """
 
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from typing import Any
 
-__all__ = ["check_number"]
+__all__ = ["check_choice", "check_number"]
 
 
 def _describe_range(
@@ -57,3 +60,22 @@ def check_number(
     if not ok:
         what = _describe_range(integer, low, high, low_open, high_open)
         raise error(f"{field} must be {what}, got {value!r}.")
+
+
+def _same_kind(value: Any, allowed: Any) -> bool:
+    if isinstance(value, bool) != isinstance(allowed, bool):
+        return False
+    return isinstance(value, type(allowed)) and bool(value == allowed)
+
+
+def check_choice(error: type[Exception], field: str, value: Any, allowed: Sequence[Any]) -> None:
+    """Raise ``error`` unless ``value`` is one of ``allowed`` (a ``Literal`` field's values).
+
+    Args:
+        error: The error class to raise (the caller's layer's).
+        field: ``Owner.field``, as the message names it.
+        value: The value to check.
+        allowed: The allowed values, e.g. ``typing.get_args`` of the field's ``Literal``.
+    """
+    if not any(_same_kind(value, a) for a in allowed):
+        raise error(f"{field} must be one of {list(allowed)!r}, got {value!r}.")

@@ -1,4 +1,5 @@
-"""avlogs.checks.check_number: the range, the type, NaN and infinity, the message shape."""
+"""avlogs.checks: check_number (range, type, NaN and infinity) and check_choice; the
+message shape."""
 
 from __future__ import annotations
 
@@ -6,7 +7,7 @@ import math
 
 import pytest
 
-from avlogs.checks import check_number
+from avlogs.checks import check_choice, check_number
 from avlogs.errors import ConfigError
 
 
@@ -52,3 +53,27 @@ def test_real_in_closed_range(value: float) -> None:
 def test_real_refused(value: object, kwargs: dict, match: str) -> None:
     with pytest.raises(ConfigError, match=match):
         check_number(ConfigError, "C.x", value, **kwargs)
+
+
+@pytest.mark.parametrize(
+    ("value", "allowed"),
+    [("a", ("a", "b")), (8, (4, 8)), (False, (True, False)), (None, (None, "x"))],
+)
+def test_choice_allowed(value: object, allowed: tuple[object, ...]) -> None:
+    check_choice(ConfigError, "C.mode", value, allowed)
+
+
+@pytest.mark.parametrize(
+    ("value", "allowed", "match"),
+    [
+        ("c", ("a", "b"), r"^C\.mode must be one of \['a', 'b'\], got 'c'\.$"),
+        (4.0, (4, 8), r"must be one of \[4, 8\], got 4\.0"),
+        (True, (1, 0), r"must be one of \[1, 0\], got True"),
+        (1, (True, False), r"must be one of \[True, False\], got 1"),
+        (None, ("a",), r"got None"),
+        (["a"], ("a",), r"got \['a'\]"),
+    ],
+)
+def test_choice_refused(value: object, allowed: tuple[object, ...], match: str) -> None:
+    with pytest.raises(ConfigError, match=match):
+        check_choice(ConfigError, "C.mode", value, allowed)

@@ -13,11 +13,12 @@ from __future__ import annotations
 import hashlib
 import json
 from dataclasses import asdict, dataclass, field
-from typing import Any, Literal, Protocol, runtime_checkable
+from typing import Any, Literal, Protocol, get_args, runtime_checkable
 
 import numpy as np
 from numpy.typing import NDArray
 
+from avlogs.checks import check_choice
 from avlogs.errors import PerceptionError
 from avlogs.perception._image import check_bgr
 from avlogs.perception.regions import RegionConfig, SalientRegion, find_regions
@@ -35,7 +36,7 @@ __all__ = [
 
 #: Bumped whenever an algorithm changes its output for the same config; part of
 #: :meth:`PerceptionConfig.key` so stale cache entries are never reused.
-PERCEPTION_VERSION = 1
+PERCEPTION_VERSION = 2
 
 #: Which image a stage reads: the segmented frame (the paper) or the raw frame.
 PerceptionInput = Literal["segmented", "raw"]
@@ -86,12 +87,9 @@ class PerceptionConfig:
                     f"PerceptionConfig.{name} must be a {kind.__name__}, got "
                     f"{type(getattr(self, name)).__name__}."
                 )
+        inputs = get_args(PerceptionInput)
         for name in ("saliency_input", "classifier_input"):
-            if getattr(self, name) not in ("segmented", "raw"):
-                raise PerceptionError(
-                    f"PerceptionConfig.{name}={getattr(self, name)!r} is unknown; expected "
-                    "'segmented' or 'raw'."
-                )
+            check_choice(PerceptionError, f"PerceptionConfig.{name}", getattr(self, name), inputs)
 
     @classmethod
     def paper(cls) -> PerceptionConfig:
@@ -160,7 +158,8 @@ class Perception:
         mask: bool (H, W), true on the object (all true with segmentation ``"none"``).
         segmented: uint8 (H, W, 3) BGR, the frame with the background zeroed.
         saliency: float32 (H, W) in [0, 1].
-        regions: Salient regions, strongest first, in frame pixel coordinates.
+        regions: Salient regions, strongest first, in frame pixel coordinates; empty when
+            there is nothing to look at (see :func:`perceive`).
         probabilities: float32 (C,) class probabilities, or None without a classifier.
         class_names: Names of the probability entries; empty without a classifier.
     """
@@ -193,7 +192,9 @@ def perceive(
 
     Returns:
         Mask, segmented frame, saliency map, ranked regions and, with a classifier, its
-        class probabilities.
+        class probabilities. There is no region when the segmentation (any method but
+        ``"none"``) finds nothing or a mask that fills the frame, nor when nothing in the
+        saliency map stands out (:func:`~avlogs.perception.regions.find_regions`).
 
     Raises:
         PerceptionError: If ``image`` is not a non-empty uint8 (H, W, 3) array, or the
@@ -205,7 +206,10 @@ def perceive(
     sal_src = seg.image if cfg.saliency_input == "segmented" else image
     saliency = compute_saliency(sal_src, cfg.saliency)
     saliency.setflags(write=False)
-    regions = find_regions(saliency, cfg.regions)
+    # With segmentation on, the mask says whether there is an object to look at: none when
+    # nothing was segmented, nor when it fills the frame (nothing to bring to the centre).
+    no_object = cfg.segmentation.method != "none" and (not seg.mask.any() or seg.mask.all())
+    regions = () if no_object else find_regions(saliency, cfg.regions)
     probabilities: NDArray[np.float32] | None = None
     names: tuple[str, ...] = ()
     if classifier is not None:

@@ -10,14 +10,17 @@ places already visited so that the next call returns the next region.
 
 from __future__ import annotations
 
+import math
+import numbers
 from collections.abc import Sequence
 from dataclasses import dataclass
-from typing import Any, Literal
+from typing import Any, Literal, get_args
 
 import cv2
 import numpy as np
 from numpy.typing import NDArray
 
+from avlogs.checks import check_choice, check_number
 from avlogs.errors import PerceptionError
 from avlogs.perception._image import check_map
 
@@ -57,7 +60,7 @@ class RegionConfig:
         threshold: How the component threshold is set (see :data:`ThresholdRule`). It is
             computed on the map before inhibition of return, so suppressing visited
             regions does not lower it.
-        k_std: ``"mean_std"``: number of standard deviations above the mean.
+        k_std: ``"mean_std"``: number of standard deviations above the mean (>= 0).
         max_fraction: ``"max_fraction"``: fraction of the maximum, in (0, 1].
         strength: How components are ranked (see :data:`StrengthRule`).
         centroid: How a component's centre is computed (see :data:`CentroidRule`).
@@ -79,38 +82,19 @@ class RegionConfig:
     ior_radius_px: float = 40.0
 
     def __post_init__(self) -> None:
-        choices: dict[str, tuple[str, ...]] = {
-            "rule": ("components", "brightest_pixel"),
-            "threshold": ("mean_std", "max_fraction"),
-            "strength": ("sum", "peak"),
-            "centroid": ("mean", "weighted"),
-        }
-        for name, allowed in choices.items():
-            if getattr(self, name) not in allowed:
-                raise PerceptionError(
-                    f"RegionConfig.{name}={getattr(self, name)!r} is unknown; expected one "
-                    f"of {list(allowed)}."
-                )
-        if not 0.0 < self.max_fraction <= 1.0:
-            raise PerceptionError(
-                f"RegionConfig.max_fraction must be in (0, 1], got {self.max_fraction!r}."
-            )
-        if self.connectivity not in (4, 8):
-            raise PerceptionError(
-                f"RegionConfig.connectivity must be 4 or 8, got {self.connectivity!r}."
-            )
-        if self.min_area_px < 1:
-            raise PerceptionError(
-                f"RegionConfig.min_area_px must be >= 1, got {self.min_area_px!r}."
-            )
-        if self.max_regions is not None and self.max_regions < 1:
-            raise PerceptionError(
-                f"RegionConfig.max_regions must be None or >= 1, got {self.max_regions!r}."
-            )
-        if self.ior_radius_px < 0.0:
-            raise PerceptionError(
-                f"RegionConfig.ior_radius_px must be >= 0, got {self.ior_radius_px!r}."
-            )
+        e, o = PerceptionError, "RegionConfig."
+        check_choice(e, o + "rule", self.rule, get_args(RegionRule))
+        check_choice(e, o + "threshold", self.threshold, get_args(ThresholdRule))
+        check_choice(e, o + "strength", self.strength, get_args(StrengthRule))
+        check_choice(e, o + "centroid", self.centroid, get_args(CentroidRule))
+        check_number(e, o + "k_std", self.k_std, 0.0)
+        check_number(e, o + "max_fraction", self.max_fraction, 0.0, 1.0, low_open=True)
+        check_number(e, o + "connectivity", self.connectivity, integer=True)
+        check_choice(e, o + "connectivity", self.connectivity, (4, 8))
+        check_number(e, o + "min_area_px", self.min_area_px, 1, integer=True)
+        if self.max_regions is not None:
+            check_number(e, o + "max_regions", self.max_regions, 1, integer=True)
+        check_number(e, o + "ior_radius_px", self.ior_radius_px, 0.0)
 
 
 @dataclass(frozen=True, slots=True)
@@ -138,6 +122,36 @@ class SalientRegion:
     bbox_px: tuple[int, int, int, int]
 
 
+def _check_visited(visited: Any, where: str) -> list[Point]:
+    """Return ``visited`` as ``(x_px, y_px)`` float pairs if it is a sequence of them, else raise.
+
+    Raises:
+        PerceptionError: If ``visited`` is not a sequence (a NumPy ``(N, 2)`` array is one)
+            of pairs of finite real numbers (bools are not numbers here); the message names
+            the first bad entry.
+    """
+    if isinstance(visited, str | bytes) or not isinstance(visited, Sequence | np.ndarray):
+        raise PerceptionError(
+            f"{where}: visited must be a sequence of (x_px, y_px) points, got "
+            f"{type(visited).__name__} {visited!r}. Pass e.g. [(x0, y0), (x1, y1)] or ()."
+        )
+    points: list[Point] = []
+    for i, point in enumerate(visited):
+        ok = isinstance(point, Sequence | np.ndarray) and not isinstance(point, str | bytes)
+        ok = ok and len(point) == 2
+        ok = ok and all(
+            isinstance(v, numbers.Real) and not isinstance(v, bool | np.bool_) and math.isfinite(v)
+            for v in point
+        )
+        if not ok:
+            raise PerceptionError(
+                f"{where}: visited[{i}] must be an (x_px, y_px) pair of finite numbers, got "
+                f"{point!r}. Pass the centres of regions already visited, in map pixels."
+            )
+        points.append((float(point[0]), float(point[1])))
+    return points
+
+
 def inhibit(
     saliency: NDArray[np.floating[Any]], visited: Sequence[Point], radius_px: float
 ) -> NDArray[np.float32]:
@@ -152,21 +166,15 @@ def inhibit(
         A float32 copy of the map (H, W) with the discs zeroed.
 
     Raises:
-        PerceptionError: If the map is not a finite 2-D float array, a point is not two
-            finite numbers, or the radius is negative.
+        PerceptionError: If the map is not a finite 2-D float array, ``visited`` is not a
+            sequence of pairs of finite numbers, or the radius is negative or not finite.
     """
     out = np.array(check_map(saliency, "inhibit()"), dtype=np.float32)
-    if radius_px < 0:
-        raise PerceptionError(f"inhibit(): radius_px must be >= 0, got {radius_px!r}.")
+    points = _check_visited(visited, "inhibit()")
+    check_number(PerceptionError, "inhibit(): radius_px", radius_px, 0.0)
     h, w = out.shape
-    for point in visited:
-        if len(point) != 2 or not all(np.isfinite(v) for v in point):
-            raise PerceptionError(
-                f"inhibit(): visited points must be (x_px, y_px) pairs of finite numbers, "
-                f"got {point!r}."
-            )
-        x, y = float(point[0]), float(point[1])
-        r = float(radius_px)
+    r = float(radius_px)
+    for x, y in points:
         x0, x1 = max(0, int(np.floor(x - r))), min(w, int(np.ceil(x + r)) + 1)
         y0, y1 = max(0, int(np.floor(y - r))), min(h, int(np.ceil(y + r)) + 1)
         if x0 >= x1 or y0 >= y1:
@@ -183,11 +191,11 @@ def _threshold(saliency: NDArray[np.float32], cfg: RegionConfig) -> float:
     return float(cfg.max_fraction * saliency.max())
 
 
-def _brightest(saliency: NDArray[np.float32]) -> tuple[SalientRegion, ...]:
+def _brightest(saliency: NDArray[np.float32], floor: float) -> tuple[SalientRegion, ...]:
     flat = int(np.argmax(saliency))
     y, x = divmod(flat, saliency.shape[1])
     peak = float(saliency[y, x])
-    if peak <= 0.0:
+    if peak <= floor:
         return ()
     return (
         SalientRegion(
@@ -211,9 +219,13 @@ def find_regions(
     """Extract the salient regions of a map, strongest first.
 
     A pixel belongs to a region when its saliency is strictly above the threshold and
-    above zero. With ``visited``, discs of ``config.ior_radius_px`` around each visited
-    point are zeroed first (the threshold still comes from the untouched map), so the
-    regions already explored drop out and the next ones come first.
+    above zero; with ``rule="brightest_pixel"``, the maximum is a region when it is
+    strictly above the map's lowest value and above zero. A flat map (any constant value)
+    has no region, nor does a map whose every pixel is above the threshold: nothing stands
+    out, and a region at the first pixel or the map's centre would steer the camera for
+    no reason. With ``visited``, discs of ``config.ior_radius_px`` around each visited
+    point are zeroed first (the threshold and the lowest value still come from the
+    untouched map), so the regions already explored drop out and the next ones come first.
 
     Args:
         saliency: Saliency map (H, W), float32 or float64, e.g. from
@@ -223,19 +235,26 @@ def find_regions(
 
     Returns:
         Regions sorted by decreasing strength (ties: by row, then column of the centre);
-        empty if nothing is above the threshold.
+        empty if nothing stands out above the threshold.
 
     Raises:
-        PerceptionError: If the map is not a non-empty finite 2-D float array, or a visited
-            point is malformed.
+        PerceptionError: If the map is not a non-empty finite 2-D float array, or
+            ``visited`` is not a sequence of ``(x_px, y_px)`` pairs of finite numbers.
     """
     cfg = config if config is not None else RegionConfig()
     raw = np.asarray(check_map(saliency, "find_regions()"), dtype=np.float32)
-    level = _threshold(raw, cfg) if cfg.rule == "components" else 0.0
-    sal = inhibit(raw, visited, cfg.ior_radius_px) if visited else raw
+    points = _check_visited(visited, "find_regions()")
+    lowest = float(raw.min())
+    if float(raw.max()) <= lowest:
+        return ()
+    sal = inhibit(raw, points, cfg.ior_radius_px) if points else raw
     if cfg.rule == "brightest_pixel":
-        return _brightest(sal)
-    binary = np.where(sal > max(level, 0.0), 255, 0).astype(np.uint8)
+        # Above the untouched map's floor, so a plateau left by inhibition is no region.
+        return _brightest(sal, max(lowest, 0.0))
+    level = max(_threshold(raw, cfg), 0.0)
+    if bool((raw > level).all()):
+        return ()
+    binary = np.where(sal > level, 255, 0).astype(np.uint8)
     count, labels, stats, _ = cv2.connectedComponentsWithStats(
         binary, connectivity=cfg.connectivity, ltype=cv2.CV_32S
     )
@@ -306,5 +325,5 @@ def next_region(
     Raises:
         PerceptionError: As :func:`find_regions`.
     """
-    regions = find_regions(saliency, config, visited)
+    regions = find_regions(saliency, config, _check_visited(visited, "next_region()"))
     return regions[0] if regions else None

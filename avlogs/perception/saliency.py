@@ -3,18 +3,20 @@
 :func:`spectral_residual` reproduces ``cv2.saliency.StaticSaliencySpectralResidual``
 (Hou & Zhang, CVPR 2007) from opencv-contrib step for step, so the maps are identical to
 the contrib call (max abs difference 0.0, checked against committed fixtures) without
-installing opencv-contrib beside opencv-python-headless.
+installing opencv-contrib beside opencv-python-headless. One deliberate difference: a
+constant image has an all-zero map, not contrib's spurious peak at the top-left corner.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Literal
+from typing import Literal, get_args
 
 import cv2
 import numpy as np
 from numpy.typing import NDArray
 
+from avlogs.checks import check_choice, check_number
 from avlogs.errors import PerceptionError
 from avlogs.perception._image import check_image
 
@@ -40,14 +42,10 @@ class SaliencyConfig:
     height_px: int = 64
 
     def __post_init__(self) -> None:
-        if self.method != "spectral_residual":
-            raise PerceptionError(
-                f"Unknown saliency method {self.method!r}; expected 'spectral_residual'."
-            )
+        e, o = PerceptionError, "SaliencyConfig."
+        check_choice(e, o + "method", self.method, get_args(SaliencyMethod))
         for name in ("width_px", "height_px"):
-            value = getattr(self, name)
-            if isinstance(value, bool) or not isinstance(value, int) or value < 4:
-                raise PerceptionError(f"SaliencyConfig.{name} must be an int >= 4, got {value!r}.")
+            check_number(e, o + name, getattr(self, name), 4, integer=True)
 
 
 def spectral_residual(
@@ -71,7 +69,11 @@ def spectral_residual(
 
     Returns:
         float32 map of shape (H, W), values in [0, 1] (maximum exactly 1 before the final
-        upscale). Like contrib, a constant image gives a peak at the top-left corner.
+        upscale). An image that is constant once reduced (all black, all white, one
+        colour) gives an all-zero map: nothing in it is salient. (Contrib gives a peak at
+        the top-left corner there: with every frequency but the DC one at zero amplitude,
+        their undefined phases are all 0 and the inverse DFT of a zero-phase spectrum is
+        an impulse at pixel (0, 0).)
 
     Raises:
         PerceptionError: If ``image`` is not a non-empty uint8 (H, W) or (H, W, 3) array.
@@ -79,6 +81,8 @@ def spectral_residual(
     check_image(image, "spectral_residual()")
     grey = cv2.cvtColor(image, cv2.COLOR_BGR2GRAY) if image.ndim == 3 else image
     small = cv2.resize(grey, (width_px, height_px), interpolation=cv2.INTER_LINEAR_EXACT)
+    if small.min() == small.max():
+        return np.zeros(image.shape[:2], np.float32)
     real = small.astype(np.float64)
     spectrum = cv2.dft(cv2.merge([real, np.zeros_like(real)]))
     re, im = cv2.split(spectrum)

@@ -22,14 +22,15 @@ component chosen by a centre prior, and its holes filled:
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
-from typing import Any, Literal
+from typing import Any, Literal, get_args
 
 import cv2
 import numpy as np
 from numpy.typing import NDArray
 
-from avlogs.checks import check_number
+from avlogs.checks import check_choice, check_number
 from avlogs.errors import PerceptionError
 from avlogs.perception._image import check_bgr, check_mask
 from avlogs.types import SEGMENTATION_METHODS
@@ -122,16 +123,10 @@ class SegmentationConfig:
     iterations: int = 2
 
     def __post_init__(self) -> None:
-        if self.method not in _METHODS:
-            raise PerceptionError(
-                f"Unknown segmentation method {self.method!r}; expected 'border', 'hsv', "
-                "'grabcut' or 'none'."
-            )
-        if self.keep not in ("all", "largest", "center"):
-            raise PerceptionError(
-                f"Unknown component rule keep={self.keep!r}; expected 'all', 'largest' or 'center'."
-            )
         e, o = PerceptionError, "SegmentationConfig."
+        check_choice(e, o + "method", self.method, _METHODS)
+        check_choice(e, o + "keep", self.keep, get_args(ComponentRule))
+        check_choice(e, o + "fill_holes", self.fill_holes, (True, False))
         check_number(e, o + "work_scale", self.work_scale, 0.0, 1.0, low_open=True)
         for name in ("s_min", "v_min", "v_max"):
             check_number(e, o + name, getattr(self, name), 0, 255, integer=True)
@@ -139,9 +134,22 @@ class SegmentationConfig:
             raise PerceptionError(
                 f"SegmentationConfig.v_min ({self.v_min}) must not exceed v_max ({self.v_max})."
             )
-        object.__setattr__(self, "hue_ranges", tuple((int(a), int(b)) for a, b in self.hue_ranges))
+        if isinstance(self.hue_ranges, str) or not isinstance(self.hue_ranges, Sequence):
+            raise PerceptionError(
+                f"SegmentationConfig.hue_ranges must be a sequence of (low, high) OpenCV hue "
+                f"intervals, got {self.hue_ranges!r}; pass () for any hue."
+            )
+        for i, entry in enumerate(self.hue_ranges):
+            if isinstance(entry, str) or not isinstance(entry, Sequence) or len(entry) != 2:
+                raise PerceptionError(
+                    f"SegmentationConfig.hue_ranges[{i}] must be a (low, high) pair, got "
+                    f"{entry!r}; e.g. ((0, 10), (170, 180)) for red."
+                )
+            for j, hue in enumerate(entry):
+                check_number(e, f"{o}hue_ranges[{i}][{j}]", hue, 0, 180, integer=True)
+        object.__setattr__(self, "hue_ranges", tuple((a, b) for a, b in self.hue_ranges))
         for low, high in self.hue_ranges:
-            if not 0 <= low <= high <= 180:
+            if not low <= high:
                 raise PerceptionError(
                     f"SegmentationConfig.hue_ranges entries must satisfy 0 <= low <= high "
                     f"<= 180 (OpenCV hue), got {(low, high)!r}."

@@ -2,9 +2,11 @@
 
 Every controller has the same small protocol: :meth:`Controller.reset` at the start of
 an episode, then :meth:`Controller.act` on each :class:`Observation`, returning a
-:class:`Move` in image steps (Δstep = 10 px in the paper) or ``None`` to stop. The
-episode loop (:mod:`avlogs.replay.engine`) owns the threshold test, the budget, the grid
-edges and revisits, so controllers stay short.
+:class:`Move` in image steps (Δstep = 10 px in the paper), ``None`` to stop, or a
+:class:`Stop` that says why it stops when the reason is not a plain stop (the view has
+no salient region, :attr:`Stop.NO_REGION`). The episode loop (:mod:`avlogs.replay.engine`)
+owns the threshold test, the budget, the grid edges and revisits, so controllers stay
+short.
 
 The paper's control law (Eq. 6–7): with ``Sr`` the salient region's centre and ``Ic``
 the image centre, ``D = Sr − Ic`` and ``nSteps = floor(D / Δstep)`` per axis (towards
@@ -16,6 +18,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from enum import StrEnum
 from typing import Literal, Protocol
 
 import numpy as np
@@ -33,6 +36,7 @@ __all__ = [
     "OracleController",
     "PassiveController",
     "RandomController",
+    "Stop",
 ]
 
 Cell = tuple[int, int]
@@ -51,6 +55,17 @@ class Move:
         return self.steps_x == 0 and self.steps_y == 0
 
 
+class Stop(StrEnum):
+    """Why a controller stops, when it is not a plain stop (``None``).
+
+    The value is the episode's end reason (one of ``engine.END_REASONS``).
+    ``NO_REGION``: the view has no salient region to move towards (a blank frame,
+    nothing segmented, or an object filling the frame).
+    """
+
+    NO_REGION = "no_region"
+
+
 @dataclass(frozen=True, slots=True, eq=False)
 class Observation:
     """What a controller sees at one step.
@@ -60,7 +75,8 @@ class Observation:
         cell: Current lattice cell.
         probabilities: float32 ``(C,)`` of the current view.
         belief: float ``(C,)`` the episode decides on (fused over views, or the view's).
-        regions: ``(K, 3)`` salient regions ``(x_px, y_px, strength)`` of the view.
+        regions: ``(K, 3)`` salient regions ``(x_px, y_px, strength)`` of the view
+            (K = 0 when it has none).
         centre_px: Image centre ``Ic`` (the principal point).
         step_px: One step in image pixels (10 in the paper).
         cell_px: Image shift between neighbouring cells along image x and y, in pixels
@@ -101,8 +117,8 @@ class Controller(Protocol):
         """Start a new episode."""
         ...
 
-    def act(self, obs: Observation) -> Move | None:
-        """Return the next move, or ``None`` to stop and decide."""
+    def act(self, obs: Observation) -> Move | Stop | None:
+        """Return the next move, or ``None`` (or a :class:`Stop` reason) to stop and decide."""
         ...
 
 
@@ -153,6 +169,8 @@ class ActiveConfig:
 class ActiveController:
     """The paper's law: move the camera centre towards the salient region.
 
+    A view without any salient region stops the episode with :attr:`Stop.NO_REGION`;
+    one whose regions are all centred or visited already, with a plain stop (``None``).
     With inhibition of return, targets are remembered as points of the lattice plane
     (the region's image offset plus the camera's position, in pixels), so a region
     already brought to the centre is not chosen again from another cell.
@@ -167,7 +185,9 @@ class ActiveController:
     def reset(self, rng: np.random.Generator) -> None:
         self._targets = []
 
-    def act(self, obs: Observation) -> Move | None:
+    def act(self, obs: Observation) -> Move | Stop | None:
+        if len(obs.regions) == 0:
+            return Stop.NO_REGION  # nothing to steer to: no target, not even a visited one
         cfg = self.config
         cx, cy = obs.centre_px
         px, py = obs.camera_px

@@ -18,8 +18,10 @@ x, fy for y), snapped to 1e-9 cells and rounded half away from zero
 - ``terminate``: the episode ends (reason ``off_grid``).
 
 An episode also ends when the controller stops (``stop``; for active control: every
-region is already centred or visited), when the move rounds to no cell change
-(``zero_move``), when it lands on a cell whose frames were all seen already
+region is already centred or visited), when the view has no salient region to move
+towards (``no_region``: the controller returns :attr:`Stop.NO_REGION`; a blank frame,
+nothing segmented, or an object filling the frame), when the move rounds to no cell
+change (``zero_move``), when it lands on a cell whose frames were all seen already
 (``revisit``; the start cell's frames count as seen when they were all fused at step 0),
 or at the budget (``budget``: the steps, executed or stayed, are bounded by it).
 Undecided episodes still record the forced argmax.
@@ -35,7 +37,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from avlogs.errors import ReplayError
-from avlogs.replay.controllers import Controller, Move, Observation
+from avlogs.replay.controllers import Controller, Move, Observation, Stop
 from avlogs.replay.index import Cell, ViewIndex
 from avlogs.replay.lattice import cells_of_move
 from avlogs.replay.views import ViewSource
@@ -57,7 +59,17 @@ __all__ = [
 
 OffGridRule = Literal["clamp", "stay", "nearest", "terminate"]
 Fusion = Literal["none", "mean", "product"]
-END_REASONS = ("threshold", "stop", "zero_move", "revisit", "budget", "off_grid")
+#: Why an episode ends (``Episode.end_reason``; module docstring). Every :class:`Stop`
+#: value is one of them.
+END_REASONS = (
+    "threshold",
+    "stop",
+    "no_region",
+    "zero_move",
+    "revisit",
+    "budget",
+    "off_grid",
+)
 
 
 @dataclass(frozen=True, slots=True)
@@ -327,9 +339,9 @@ def run_episode(
             lattice.position_px(cell),
         )
         move = controller.act(obs)
-        if move is None:
+        if move is None or isinstance(move, Stop):
             steps.append(step)
-            reason = "stop"
+            reason = "stop" if move is None else move.value
             break
         landing = lattice.land(cell, move, config.step_px, config.off_grid)
         if landing.zero:

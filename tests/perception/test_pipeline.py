@@ -112,7 +112,7 @@ def test_config_json_round_trip_and_key() -> None:
         ),
         (
             PerceptionConfig().to_json().replace('"connectivity":8', '"connectivity":5'),
-            r"connectivity must be 4 or 8, got 5",
+            r"RegionConfig\.connectivity must be one of \[4, 8\], got 5\.",
         ),
     ],
 )
@@ -124,8 +124,13 @@ def test_bad_json_raises(text: str, match: str) -> None:
 def test_bad_config_raises() -> None:
     with pytest.raises(PerceptionError, match=r"PerceptionConfig.segmentation must be a Segment"):
         PerceptionConfig(segmentation=RegionConfig())  # type: ignore[arg-type]
-    with pytest.raises(PerceptionError, match=r"saliency_input='mask' is unknown"):
+    with pytest.raises(
+        PerceptionError,
+        match=r"PerceptionConfig\.saliency_input must be one of \['segmented', 'raw'\], got 'mask'",
+    ):
         PerceptionConfig(saliency_input="mask")  # type: ignore[arg-type]
+    with pytest.raises(PerceptionError, match=r"PerceptionConfig\.classifier_input .* got None"):
+        PerceptionConfig(classifier_input=None)  # type: ignore[arg-type]
 
 
 def test_bad_inputs_raise(make_frame: Callable[..., Frame]) -> None:
@@ -143,3 +148,66 @@ def test_none_segmentation(make_frame: Callable[..., Frame]) -> None:
     cfg = PerceptionConfig(segmentation=SegmentationConfig(method="none"))
     result = perceive(image, cfg)
     assert result.mask.all() and np.array_equal(result.segmented, image)
+
+
+_CONFIGS = {
+    "paper": PerceptionConfig.paper(),
+    "authors_code": PerceptionConfig.authors_code(),
+    "raw_saliency": PerceptionConfig(saliency_input="raw"),
+    "hsv": PerceptionConfig(segmentation=SegmentationConfig(method="hsv")),
+    "grabcut": PerceptionConfig(segmentation=SegmentationConfig(method="grabcut")),
+    "no_segmentation": PerceptionConfig(segmentation=SegmentationConfig(method="none")),
+    "brightest_pixel": PerceptionConfig(regions=RegionConfig(rule="brightest_pixel")),
+}
+
+
+def _blank(kind: str, make_frame: Callable[..., Frame]) -> NDArray[np.uint8]:
+    h, w = 480, 856
+    if kind == "black":
+        return np.zeros((h, w, 3), np.uint8)
+    if kind == "white":
+        return np.full((h, w, 3), 255, np.uint8)
+    if kind == "grey":
+        return np.full((h, w, 3), 128, np.uint8)
+    if kind == "saturated_red":
+        return np.full((h, w, 3), (0, 0, 255), np.uint8)
+    if kind == "saturated_green":
+        return np.full((h, w, 3), (0, 255, 0), np.uint8)
+    # An object so close that it covers the frame: the factory's disc, larger than it.
+    colour = (30, 30, 220) if kind == "red_object_fills_frame" else (40, 60, 200)
+    image, gt = make_frame(color=colour, radius=2000)
+    assert gt.all()
+    return image
+
+
+@pytest.mark.parametrize("config", _CONFIGS.values(), ids=_CONFIGS.keys())
+@pytest.mark.parametrize(
+    "kind",
+    [
+        "black",
+        "white",
+        "grey",
+        "saturated_red",
+        "saturated_green",
+        "object_fills_frame",
+        "red_object_fills_frame",
+    ],
+)
+def test_a_blank_frame_has_no_region(
+    kind: str, config: PerceptionConfig, make_frame: Callable[..., Frame]
+) -> None:
+    result = perceive(_blank(kind, make_frame), config)
+    assert result.regions == () and result.top_region is None
+
+
+@pytest.mark.parametrize("config", ["authors_code", "hsv"])
+def test_a_textured_object_filling_the_frame_has_no_region(config: str) -> None:
+    # Noisy, so its saliency map has regions; the mask fills the frame: nothing to centre.
+    rng = np.random.default_rng(0)
+    noise = rng.integers(-25, 26, size=(480, 856, 3))
+    image = np.clip(np.array([30, 30, 220]) + noise, 0, 255).astype(np.uint8)
+    cfg = _CONFIGS[config]
+    result = perceive(image, cfg)
+    assert result.mask.all() and result.regions == ()
+    # The same frame without segmentation does have regions: the mask rule removed them.
+    assert perceive(image, _CONFIGS["no_segmentation"]).regions

@@ -124,9 +124,47 @@ def test_brightest_pixel_rule() -> None:
     assert find_regions(np.zeros((5, 5), np.float32), cfg) == ()
 
 
-def test_flat_or_empty_maps_give_no_regions() -> None:
-    assert find_regions(np.zeros((10, 10), np.float32)) == ()
-    assert find_regions(np.full((10, 10), 0.5, np.float64)) == ()
+@pytest.mark.parametrize("rule", ["components", "brightest_pixel"])
+@pytest.mark.parametrize("threshold", ["mean_std", "max_fraction"])
+@pytest.mark.parametrize("value", [0.0, 0.1, 0.5, 1.0, 7.0, -0.25])
+@pytest.mark.parametrize("dtype", [np.float32, np.float64])
+def test_a_flat_map_has_no_region(rule: str, threshold: str, value: float, dtype: type) -> None:
+    cfg = RegionConfig(rule=rule, threshold=threshold)  # type: ignore[arg-type]
+    sal = np.full((120, 214), value, dtype)
+    assert find_regions(sal, cfg) == ()
+    assert next_region(sal, cfg, visited=[(10.0, 10.0)]) is None
+
+
+def _plateau_map() -> NDArray[np.float32]:
+    sal = np.full((120, 214), 0.2, np.float32)  # a noise-free floor...
+    sal[40:60, 100:130] = 0.8  # ...and one noise-free plateau
+    return sal
+
+
+@pytest.mark.parametrize("threshold", ["mean_std", "max_fraction"])
+def test_a_plateau_on_a_flat_floor_is_the_one_region(threshold: str) -> None:
+    sal = _plateau_map()
+    cfg = RegionConfig(threshold=threshold, ior_radius_px=30)  # type: ignore[arg-type]
+    (region,) = find_regions(sal, cfg)
+    assert region.bbox_px == (100, 40, 30, 20) and region.area_px == 600
+    # Once it is visited, the floor that is left is no region (not the top-left pixel).
+    assert next_region(sal, cfg, visited=[(region.x_px, region.y_px)]) is None
+
+
+def test_brightest_pixel_on_a_plateau_and_its_floor() -> None:
+    sal = _plateau_map()
+    cfg = RegionConfig(rule="brightest_pixel", ior_radius_px=30)
+    (region,) = find_regions(sal, cfg)
+    assert (region.peak_x_px, region.peak_y_px) == (100, 40)  # first maximum, row-major
+    assert next_region(sal, cfg, visited=[(114.5, 49.5)]) is None
+
+
+def test_a_map_above_the_threshold_everywhere_has_no_region() -> None:
+    sal = np.full((40, 60), 0.6, np.float32)
+    sal[10:20, 10:20] = 1.0  # every pixel is above half the maximum: nothing stands out
+    assert find_regions(sal, RegionConfig(threshold="max_fraction", max_fraction=0.5)) == ()
+    (region,) = find_regions(sal, RegionConfig(threshold="max_fraction", max_fraction=0.7))
+    assert region.bbox_px == (10, 10, 10, 10)
 
 
 def test_connectivity() -> None:
@@ -136,18 +174,39 @@ def test_connectivity() -> None:
     assert len(find_regions(sal, RegionConfig(connectivity=4, k_std=1.0))) == 2
 
 
+NAN, INF = float("nan"), float("inf")
+
+
 @pytest.mark.parametrize(
     ("kwargs", "match"),
     [
-        ({"rule": "peak"}, r"RegionConfig.rule='peak' is unknown"),
-        ({"threshold": "otsu"}, r"RegionConfig.threshold='otsu' is unknown"),
-        ({"strength": "mean"}, r"RegionConfig.strength='mean' is unknown"),
-        ({"centroid": "median"}, r"RegionConfig.centroid='median' is unknown"),
-        ({"max_fraction": 0.0}, r"max_fraction must be in \(0, 1\], got 0.0"),
-        ({"connectivity": 6}, r"connectivity must be 4 or 8, got 6"),
-        ({"min_area_px": 0}, r"min_area_px must be >= 1, got 0"),
-        ({"max_regions": 0}, r"max_regions must be None or >= 1, got 0"),
-        ({"ior_radius_px": -1.0}, r"ior_radius_px must be >= 0, got -1.0"),
+        (
+            {"rule": "peak"},
+            r"RegionConfig\.rule must be one of \['components', 'brightest_pixel'\], got 'peak'",
+        ),
+        (
+            {"threshold": "otsu"},
+            r"RegionConfig\.threshold must be one of \['mean_std', 'max_fraction'\], got 'otsu'",
+        ),
+        ({"strength": "mean"}, r"RegionConfig\.strength must be one of \['sum', 'peak'\]"),
+        ({"centroid": None}, r"RegionConfig\.centroid must be one of .* got None"),
+        ({"k_std": NAN}, r"RegionConfig\.k_std must be >= 0, got nan"),
+        ({"k_std": INF}, r"RegionConfig\.k_std must be >= 0, got inf"),
+        ({"k_std": -1.0}, r"RegionConfig\.k_std must be >= 0, got -1\.0"),
+        ({"k_std": "3"}, r"RegionConfig\.k_std must be >= 0, got '3'"),
+        ({"max_fraction": 0.0}, r"RegionConfig\.max_fraction must be in \(0, 1\], got 0\.0"),
+        ({"max_fraction": NAN}, r"RegionConfig\.max_fraction must be in \(0, 1\], got nan"),
+        ({"max_fraction": 1.5}, r"RegionConfig\.max_fraction must be in \(0, 1\], got 1\.5"),
+        ({"connectivity": 6}, r"RegionConfig\.connectivity must be one of \[4, 8\], got 6"),
+        ({"connectivity": 4.0}, r"RegionConfig\.connectivity must be an int, got 4\.0"),
+        ({"connectivity": True}, r"RegionConfig\.connectivity must be an int, got True"),
+        ({"min_area_px": 0}, r"RegionConfig\.min_area_px must be a positive int, got 0"),
+        ({"min_area_px": 2.5}, r"RegionConfig\.min_area_px must be a positive int, got 2\.5"),
+        ({"max_regions": 0}, r"RegionConfig\.max_regions must be a positive int, got 0"),
+        ({"max_regions": 3.0}, r"RegionConfig\.max_regions must be a positive int, got 3\.0"),
+        ({"ior_radius_px": -1.0}, r"RegionConfig\.ior_radius_px must be >= 0, got -1\.0"),
+        ({"ior_radius_px": NAN}, r"RegionConfig\.ior_radius_px must be >= 0, got nan"),
+        ({"ior_radius_px": INF}, r"RegionConfig\.ior_radius_px must be >= 0, got inf"),
     ],
 )
 def test_bad_config_raises(kwargs: dict[str, object], match: str) -> None:
@@ -169,9 +228,55 @@ def test_bad_map_raises(saliency: NDArray[np.generic], match: str) -> None:
         find_regions(saliency)  # type: ignore[arg-type]
 
 
-def test_bad_visited_and_radius_raise() -> None:
+@pytest.mark.parametrize(
+    ("visited", "match"),
+    [
+        (5, r"visited must be a sequence of \(x_px, y_px\) points, got int 5"),
+        ("ab", r"visited must be a sequence of \(x_px, y_px\) points, got str 'ab'"),
+        ({(1, 2)}, r"visited must be a sequence .* got set"),
+        (
+            [(1.0, 2.0, 3.0)],
+            r"visited\[0\] must be an \(x_px, y_px\) pair .* got \(1\.0, 2\.0, 3\.0\)",
+        ),
+        (
+            [(1.0, 2.0), (NAN, 0.0)],
+            r"visited\[1\] must be an \(x_px, y_px\) pair .* got \(nan, 0\.0\)",
+        ),
+        ([(0, 0), (1, 1), (INF, 1)], r"visited\[2\] .* got \(inf, 1\)"),
+        ([(1, "2")], r"visited\[0\] .* got \(1, '2'\)"),
+        ([(True, 2)], r"visited\[0\] .* got \(True, 2\)"),
+        ([None], r"visited\[0\] .* got None"),
+        ([3.0], r"visited\[0\] .* got 3\.0"),
+        (["xy"], r"visited\[0\] .* got 'xy'"),
+    ],
+)
+def test_bad_visited_raises(visited: object, match: str) -> None:
+    sal = _two_blobs()
+    for where, call in [
+        ("next_region", lambda: next_region(sal, visited=visited)),  # type: ignore[arg-type]
+        ("find_regions", lambda: find_regions(sal, visited=visited)),  # type: ignore[arg-type]
+        ("inhibit", lambda: inhibit(sal, visited, 5.0)),  # type: ignore[arg-type]
+    ]:
+        with pytest.raises(PerceptionError, match=rf"^{where}\(\): " + match):
+            call()
+
+
+def test_visited_may_be_lists_arrays_and_numpy_numbers() -> None:
+    sal = _two_blobs()
+    cfg = RegionConfig(threshold="max_fraction", ior_radius_px=15)
+    for visited in (
+        [[50, 60]],
+        np.array([[50.0, 60.0]]),
+        [(np.float32(50.0), np.int64(60))],
+        ((50, 60),),
+    ):
+        region = next_region(sal, cfg, visited=visited)  # type: ignore[arg-type]
+        assert region is not None and round(region.x_px) == 160
+
+
+def test_bad_radius_raises() -> None:
     sal = np.zeros((4, 4), np.float32)
-    with pytest.raises(PerceptionError, match=r"visited points must be \(x_px, y_px\) pairs"):
-        find_regions(sal, visited=[(1.0, 2.0, 3.0)])  # type: ignore[list-item]
-    with pytest.raises(PerceptionError, match=r"radius_px must be >= 0, got -2"):
+    with pytest.raises(PerceptionError, match=r"inhibit\(\): radius_px must be >= 0, got -2"):
         inhibit(sal, [(1, 1)], -2)
+    with pytest.raises(PerceptionError, match=r"inhibit\(\): radius_px must be >= 0, got nan"):
+        inhibit(sal, [(1, 1)], NAN)

@@ -81,8 +81,36 @@ def test_bad_image_raises(image: object, match: str) -> None:
         spectral_residual(image)  # type: ignore[arg-type]
 
 
-def test_bad_config_raises() -> None:
-    with pytest.raises(PerceptionError, match=r"Unknown saliency method 'fine'"):
-        SaliencyConfig(method="fine")  # type: ignore[arg-type]
-    with pytest.raises(PerceptionError, match=r"width_px must be an int >= 4, got 2"):
-        SaliencyConfig(width_px=2)
+@pytest.mark.parametrize(
+    ("kwargs", "match"),
+    [
+        (
+            {"method": "fine"},
+            r"SaliencyConfig\.method must be one of \['spectral_residual'\], got 'fine'",
+        ),
+        ({"width_px": 2}, r"SaliencyConfig\.width_px must be an int >= 4, got 2"),
+        ({"height_px": 64.0}, r"SaliencyConfig\.height_px must be an int >= 4, got 64\.0"),
+        ({"width_px": float("nan")}, r"SaliencyConfig\.width_px must be an int >= 4, got nan"),
+        ({"height_px": True}, r"SaliencyConfig\.height_px must be an int >= 4, got True"),
+    ],
+)
+def test_bad_config_raises(kwargs: dict[str, object], match: str) -> None:
+    with pytest.raises(PerceptionError, match=match):
+        SaliencyConfig(**kwargs)  # type: ignore[arg-type]
+
+
+@pytest.mark.parametrize(
+    "image",
+    [
+        np.zeros((480, 856, 3), np.uint8),
+        np.full((480, 856, 3), 255, np.uint8),
+        np.full((120, 214, 3), (0, 255, 0), np.uint8),
+        np.full((37, 53), 128, np.uint8),
+    ],
+    ids=["black", "white", "green", "grey-odd-size"],
+)
+def test_a_constant_image_has_an_all_zero_map(image: np.ndarray) -> None:
+    # Contrib gives an impulse at pixel (0, 0) here (zero-phase spectrum): a fake region.
+    result = spectral_residual(image)
+    assert result.dtype == np.float32 and result.shape == image.shape[:2]
+    assert not result.any()

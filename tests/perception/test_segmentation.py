@@ -161,8 +161,43 @@ def test_full_scale_and_tiny_images() -> None:
 @pytest.mark.parametrize(
     ("kwargs", "match"),
     [
-        ({"method": "otsu"}, r"Unknown segmentation method 'otsu'; expected 'border'"),
-        ({"keep": "biggest"}, r"Unknown component rule keep='biggest'"),
+        (
+            {"method": "otsu"},
+            r"SegmentationConfig\.method must be one of \['none', 'border', 'hsv', 'grabcut'\],"
+            r" got 'otsu'",
+        ),
+        (
+            {"keep": "biggest"},
+            r"SegmentationConfig\.keep must be one of \['all', 'largest', 'center'\],"
+            r" got 'biggest'",
+        ),
+        (
+            {"fill_holes": 1},
+            r"SegmentationConfig\.fill_holes must be one of \[True, False\], got 1",
+        ),
+        ({"hue_ranges": None}, r"SegmentationConfig\.hue_ranges must be a sequence .* got None"),
+        ({"hue_ranges": ((0, 10, 20),)}, r"SegmentationConfig\.hue_ranges\[0\] must be a \(low"),
+        ({"hue_ranges": ("ab",)}, r"SegmentationConfig\.hue_ranges\[0\] must be a \(low"),
+        (
+            {"hue_ranges": ((0, 10), (170, float("nan")))},
+            r"SegmentationConfig\.hue_ranges\[1\]\[1\] must be an int in \[0, 180\], got nan",
+        ),
+        (
+            {"hue_ranges": ((0.5, 10),)},
+            r"SegmentationConfig\.hue_ranges\[0\]\[0\] must be an int in \[0, 180\], got 0\.5",
+        ),
+        (
+            {"hue_ranges": ((170, 181),)},
+            r"SegmentationConfig\.hue_ranges\[0\]\[1\] must be an int in \[0, 180\], got 181",
+        ),
+        (
+            {"s_min": float("nan")},
+            r"SegmentationConfig\.s_min must be an int in \[0, 255\], got nan",
+        ),
+        ({"v_max": 200.0}, r"SegmentationConfig\.v_max must be an int in \[0, 255\], got 200\.0"),
+        ({"blur_px": True}, r"SegmentationConfig\.blur_px must be an int >= 0, got True"),
+        ({"rect_frac": float("nan")}, r"SegmentationConfig\.rect_frac must be in \(0, 1\]"),
+        ({"work_scale": float("inf")}, r"SegmentationConfig\.work_scale must be in \(0, 1\]"),
         ({"work_scale": 0.0}, r"work_scale must be in \(0, 1\], got 0.0"),
         ({"s_min": 300}, r"s_min must be an int in \[0, 255\], got 300"),
         ({"v_min": 200, "v_max": 100}, r"v_min \(200\) must not exceed v_max \(100\)"),

@@ -19,8 +19,9 @@ from avlogs.replay.controllers import (
     OracleController,
     PassiveController,
     RandomController,
+    Stop,
 )
-from avlogs.replay.engine import EpisodeConfig, fuse, run_episode
+from avlogs.replay.engine import END_REASONS, EpisodeConfig, fuse, run_episode
 from avlogs.replay.index import ViewIndex
 from avlogs.replay.lattice import cells_of_move
 from avlogs.replay.views import ViewPerception
@@ -209,6 +210,51 @@ def test_inhibition_of_return_takes_the_next_region():
     ep = run((0, 0), views=views)
     assert ep.steps[0].requested == Move(10, 0)  # centred region skipped, second chosen
     assert ep.end_reason == "stop"  # both regions visited: nothing left to explore
+
+
+class BlankAt(SyntheticViews):
+    """The synthetic views, but blank (no salient region) at the cells in ``blank``."""
+
+    def __init__(self, blank, **kwargs):
+        super().__init__(**kwargs)
+        self.blank = set(blank)
+
+    def view(self, t):
+        v = super().view(t)
+        if self.cell_of(t) in self.blank:
+            return ViewPerception(v.probabilities, np.zeros((0, 3), np.float64))
+        return v
+
+
+def test_a_blank_start_view_ends_with_no_region():
+    ep = run((4, -2), views=BlankAt([(4, -2)]))
+    assert ep.end_reason == "no_region" and ep.moves == 0 and len(ep.steps) == 1
+    assert ep.steps[0].region_px is None and ep.steps[0].requested is None
+    assert not ep.decided  # p = 0.5 far from the object: the forced argmax is recorded
+
+
+def test_a_blank_view_after_a_move_ends_with_no_region():
+    ep = run((4, -2), views=BlankAt([(0, 0)], near_px=-1))  # never confident
+    assert [s.cell for s in ep.steps] == [(4, -2), (0, 0)]
+    assert ep.steps[0].requested == Move(-8, 4) and ep.steps[1].requested is None
+    assert ep.end_reason == "no_region" and ep.moves == 1
+
+
+def test_the_threshold_is_tested_before_the_missing_region():
+    ep = run((0, 0), views=BlankAt([(0, 0)]))  # p = 0.95 at the object's cell
+    assert ep.end_reason == "threshold" and ep.decided
+
+
+def test_no_region_is_the_active_controllers_own_stop_reason():
+    obs = Observation(
+        0, (0, 0), np.zeros(2, np.float32), np.zeros(2), np.zeros((0, 3)), CENTRE, 10.0, (20, 20)
+    )
+    assert ActiveController().act(obs) is Stop.NO_REGION
+    assert PassiveController().act(obs) is None
+    assert {str(s) for s in Stop} <= set(END_REASONS) and "no_region" in END_REASONS
+    # Regions that are all visited already are a plain stop, not a missing region.
+    views = SyntheticViews(p_far=0.6, near_px=-1, second=(100.0, 0.0))
+    assert run((0, 0), views=views).end_reason == "stop"
 
 
 def test_revisit_stops_an_oscillation():

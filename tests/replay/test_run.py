@@ -4,7 +4,9 @@ from __future__ import annotations
 
 import json
 from dataclasses import replace
+from pathlib import Path
 
+import numpy as np
 import pandas as pd
 import pytest
 from mcap.reader import make_reader
@@ -14,10 +16,10 @@ from rosbags.highlevel import AnyReader
 from avlogs._version import __version__
 from avlogs.cli.main import main
 from avlogs.errors import ReplayError
-from avlogs.io import make_rosbag2_folder, open_flight, schema
+from avlogs.io import FlightWriter, encode_jpeg, make_rosbag2_folder, open_flight, schema
 from avlogs.models import CnnConfig, FastClassifier, build_model
 from avlogs.perception import PerceptionConfig
-from avlogs.replay.engine import EpisodeConfig
+from avlogs.replay.engine import END_REASONS, EpisodeConfig
 from avlogs.replay.episodes import save_episode
 from avlogs.replay.index import build_view_index, index_path, load_or_build_view_index
 from avlogs.replay.run import RESULT_COLUMNS, ReplayConfig, replay
@@ -135,3 +137,36 @@ def test_empty_grid_is_refused(sim_flights, tmp_path):
     )
     with pytest.raises(ReplayError, match=r"No frame of .* fits its grid \(70 frames unmatched"):
         build_view_index(replace(flight, meta=far))
+
+
+def blank_copy(src: Path, out: Path, colour: tuple[int, int, int]) -> Path:
+    """Write grid flight ``src`` again with every frame one uniform colour (poses kept)."""
+    flight = open_flight(src)
+    poses = flight.read_poses()
+    first = flight.frame_at(next(flight.iter_frames(decode=False)).log_time_ns)
+    assert first.image is not None
+    blank = encode_jpeg(np.full(first.image.shape, colour, np.uint8))
+    with FlightWriter(out, flight.meta) as w:
+        for frame in flight.iter_frames(decode=False):
+            w.add_frame(frame.stamp_ns, blank)
+        for i in range(len(poses)):
+            w.add_pose(int(poses.stamps_ns[i]), poses.pose(i))
+    return out
+
+
+@pytest.mark.parametrize(
+    "colour", [(0, 0, 0), (255, 255, 255), (128, 128, 128), (0, 0, 255)], ids=str
+)
+def test_active_on_a_blank_grid_ends_with_no_region(sim_flights, perceiver, tmp_path, colour):
+    grid = blank_copy(sim_flights["mug-grid"], tmp_path / "blank.mcap", colour)
+    episode = EpisodeConfig(threshold=1.0, budget=6)
+    cfg = replace(CFG, episode=episode, episodes_per_grid=4, cache=False)
+    table, grids = replay([grid], perceiver, cfg)
+    assert "no_region" in END_REASONS
+    assert (table["end_reason"] == "no_region").all() and (table["moves"] == 0).all()
+    for ep in grids[0].episodes:
+        assert len(ep.steps) == 1 and ep.steps[0].region_px is None
+        assert ep.steps[0].requested is None
+    # Passive mode on the same grid stops as it always does.
+    passive, _ = replay([grid], perceiver, replace(cfg, mode="passive"))
+    assert (passive["end_reason"] == "stop").all()
