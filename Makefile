@@ -4,7 +4,7 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
-.PHONY: demo test bench lint typecheck pytest sysdeps venv clean
+.PHONY: demo test bench install-check lint typecheck pytest sysdeps venv clean
 
 $(STAMP): pyproject.toml
 	@test -x $(BIN)/python || $(PY) -m venv $(VENV)
@@ -30,6 +30,10 @@ demo: $(STAMP) sysdeps
 
 bench: $(STAMP) sysdeps
 	$(BIN)/python benchmarks/run_all.py
+
+# `pip install .` (not editable) into a fresh venv, then the tiny pipeline from elsewhere.
+install-check: sysdeps
+	$(PY) scripts/install_check.py
 
 clean:
 	rm -rf $(VENV) .pytest_cache .mypy_cache .ruff_cache

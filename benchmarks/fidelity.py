@@ -35,6 +35,7 @@ from _harness import Row, print_table, results_dir, write_result
 from avlogs.eval.fidelity import replay_fidelity
 from avlogs.executor import make_executor
 from avlogs.io import load_manifest, open_flight
+from avlogs.io.manifest import embedded_manifest
 from avlogs.models import CnnConfig, FastClassifier, build_model
 from avlogs.models.runtime import single_thread
 from avlogs.perception import PerceptionConfig
@@ -73,7 +74,7 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__)
     ap.add_argument("--quick", action="store_true", help="smoke run (tiny grids, random CNN)")
     ap.add_argument("--run", type=Path, default=ROOT / "runs" / "demo" / "run")
-    ap.add_argument("--manifest", type=Path, default=ROOT / "data" / "manifest.yaml")
+    ap.add_argument("--manifest", type=Path, default=embedded_manifest())
     ap.add_argument("--episodes", type=int, default=40, help="episodes per grid and mode")
     ap.add_argument("--noise-px", type=float, default=5.0, help="actuation noise σ (px)")
     ap.add_argument("--workers", type=int, default=2)

@@ -19,6 +19,7 @@ from avlogs.errors import AvlogsError
 from avlogs.io import load_manifest, open_flight, verify_manifest
 from avlogs.io.bags import ImportConfig, import_log
 from avlogs.io.describe import describe_flight
+from avlogs.io.manifest import embedded_manifest
 from avlogs.io.recover import recover
 from avlogs.io.schema import TOPIC_IMAGE, TOPIC_POSE
 
@@ -138,9 +139,7 @@ def test_mutated_bags(seed_bag: Path, tmp_path: Path, ops) -> None:
 
 
 #: The head of the committed manifest: its first two flights.
-MANIFEST = "\n".join(
-    (Path(__file__).resolve().parents[1] / "data" / "manifest.yaml").read_text().splitlines()[:60]
-)
+MANIFEST = "\n".join(embedded_manifest().read_text().splitlines()[:60])
 
 
 @FUZZ

@@ -17,6 +17,8 @@ from pathlib import Path
 from typing import Any, Final
 
 from avlogs.io.atomic import write_atomic
+from avlogs.io.jsonutil import dumps_strict
+from avlogs.io.manifest import embedded_manifest
 
 __all__ = [
     "DEMO_MANIFEST",
@@ -58,8 +60,8 @@ PIPELINE_PRESETS: Final[dict[str, dict[str, Any]]] = {
     },
 }
 
-#: The committed definition of the demo dataset, relative to the repository root.
-DEMO_MANIFEST: Final = Path(__file__).resolve().parents[2] / "data" / "manifest.yaml"
+#: The committed definition of the demo dataset, shipped inside the package.
+DEMO_MANIFEST: Final = embedded_manifest()
 
 
 @dataclass
@@ -97,7 +99,7 @@ def run_stage(
     t0 = time.time()
     work()
     record = {"key": k, "inputs": key, "seconds": round(time.time() - t0, 1)}
-    write_atomic(marker, json.dumps(record, default=str))
+    write_atomic(marker, dumps_strict(record, default=str))
     ctx.log(f"{name}: done in {time.time() - t0:.0f} s")
 
 

@@ -1,8 +1,11 @@
 """The dataset manifest: one entry per flight, loaded, checked, saved atomically.
 
-``data/manifest.yaml`` is the committed table of contents of the embedded dataset: for
-every flight its id, path (relative to the data root), object, instance, kind, split,
-generator parameters and seed, frame count and the sha256 of the file it produces.
+``avlogs/data/manifest.yaml`` (:func:`embedded_manifest`) is the committed table of
+contents of the embedded dataset, shipped inside the package: for every flight its id,
+path (relative to the data root), object, instance, kind, split, generator parameters and
+seed, frame count and the sha256 of the file it produces. Its flights are never stored
+beside it: a data root inside the package folder is refused (:func:`manifest_root`), so
+nothing is written into an installed package.
 Structural problems (bad YAML, missing keys, a path that leaves the data root) raise
 :class:`~avlogs.errors.ConfigError` on load; content problems (missing files, checksum
 mismatches, unknown labels, duplicate ids) are listed by :func:`verify_manifest`.
@@ -13,6 +16,7 @@ from __future__ import annotations
 import hashlib
 import os
 from dataclasses import dataclass, field
+from importlib import resources
 from pathlib import Path, PurePosixPath
 from typing import Any, Final
 
@@ -27,6 +31,7 @@ __all__ = [
     "Manifest",
     "ManifestEntry",
     "Problem",
+    "embedded_manifest",
     "file_sha256",
     "load_manifest",
     "manifest_root",
@@ -38,18 +43,9 @@ __all__ = [
 #: Value of the manifest's ``format`` key.
 MANIFEST_FORMAT: Final = "avlogs-manifest/1"
 
-_ENTRY_KEYS: Final = (
-    "id",
-    "path",
-    "object",
-    "instance",
-    "kind",
-    "split",
-    "seed",
-    "params",
-    "frames",
-    "sha256",
-)
+#: Keys every flight entry must have, and those it may have.
+_REQUIRED_KEYS: Final = ("id", "path", "object", "kind", "split", "seed")
+_OPTIONAL_KEYS: Final = ("instance", "params", "frames", "sha256")
 
 
 @dataclass(frozen=True, slots=True)
@@ -204,16 +200,47 @@ def resolve_entry_path(root: Path, entry: ManifestEntry) -> Path:
     return target
 
 
+def embedded_manifest() -> Path:
+    """Return the file of the embedded dataset's manifest, shipped inside the package.
+
+    Its flights are not stored beside it: regenerate them into a folder of your own
+    (``avlogs simulate --manifest PATH --out DIR``) and pass that folder as the data root.
+    """
+    return Path(str(resources.files("avlogs") / "data" / "manifest.yaml"))
+
+
+def _package_dir() -> Path:
+    return Path(str(resources.files("avlogs"))).resolve()
+
+
 def manifest_root(manifest_path: Path, manifest: Manifest, root: str | Path | None = None) -> Path:
-    """Return the data root: ``root`` if given, else the manifest's ``root`` beside it."""
-    if root is not None:
-        return Path(root)
-    return manifest_path.parent / manifest.root
+    """Return the data root: ``root`` if given, else the manifest's ``root`` beside it.
+
+    Raises:
+        ConfigError: The data root would lie inside the avlogs package folder (the
+            embedded manifest without an explicit ``root``): flights are never kept there.
+    """
+    base = Path(root) if root is not None else manifest_path.parent / manifest.root
+    package = _package_dir()
+    resolved = base.resolve()
+    if resolved == package or package in resolved.parents:
+        raise ConfigError(
+            f"The data root {resolved} of manifest {manifest_path} lies inside the avlogs"
+            " package; flights are never kept there. Name a folder of your own: --out DIR"
+            " for `avlogs simulate`, --root DIR for the other verbs (e.g. runs/demo/data"
+            " after `avlogs pipeline --preset demo --out runs/demo`)."
+        )
+    return base
 
 
 def _need(d: dict[str, Any], key: str, where: str, source: Path) -> Any:
-    if key not in d:
-        raise ConfigError(f"{source}: {where} has no {key!r} key; it needs {list(_ENTRY_KEYS)}.")
+    missing = [k for k in _REQUIRED_KEYS if k not in d]
+    if key in missing:
+        keys = ", ".join(repr(k) for k in missing)
+        raise ConfigError(
+            f"{source}: {where} has no {keys} key{'s' if len(missing) > 1 else ''}; every"
+            f" flight needs {', '.join(_REQUIRED_KEYS)} (optional: {', '.join(_OPTIONAL_KEYS)})."
+        )
     return d[key]
 
 
@@ -300,7 +327,7 @@ def load_manifest(path: str | os.PathLike[str]) -> Manifest:
             raise
         raise ConfigError(
             f"Manifest {source} has a malformed 'seed', 'root' or 'classes' ({err}); see"
-            " data/manifest.yaml for the layout."
+            f" {embedded_manifest()} for the layout."
         ) from err
 
 
@@ -312,12 +339,18 @@ def save_manifest(manifest: Manifest, path: str | os.PathLike[str]) -> Path:
     return write_atomic(target, text)
 
 
-def verify_manifest(manifest: Manifest, root: str | os.PathLike[str]) -> list[Problem]:
+def verify_manifest(
+    manifest: Manifest,
+    root: str | os.PathLike[str],
+    manifest_path: str | os.PathLike[str] | None = None,
+) -> list[Problem]:
     """Check every entry against the files under ``root``.
 
     Args:
         manifest: The manifest.
         root: Data root the entry paths are relative to.
+        manifest_path: Where the manifest was read from, for the command a problem
+            suggests (a placeholder when not given).
 
     Returns:
         Problems found, in entry order (empty when all is well).
@@ -351,8 +384,9 @@ def verify_manifest(manifest: Manifest, root: str | os.PathLike[str]) -> list[Pr
                 Problem(
                     e.flight_id,
                     "missing",
-                    f"{e.flight_id}: file {file} is missing; run `avlogs "
-                    "simulate --manifest MANIFEST` to generate it.",
+                    f"{e.flight_id}: file {file} is missing; run `avlogs simulate"
+                    f" --manifest {manifest_path or 'MANIFEST.yaml'} --out {base}` to"
+                    " generate it.",
                 )
             )
             continue

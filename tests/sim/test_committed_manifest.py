@@ -1,4 +1,4 @@
-"""The committed ``data/manifest.yaml`` reproduces: regenerated flights match its sha256s."""
+"""The committed ``avlogs/data/manifest.yaml`` reproduces: regenerated flights match its sha256s."""
 
 from __future__ import annotations
 
@@ -6,9 +6,10 @@ from pathlib import Path
 
 from avlogs.cli.main import main
 from avlogs.io import file_sha256, load_manifest
+from avlogs.io.manifest import embedded_manifest
 from avlogs.types import FlightKind
 
-MANIFEST = Path(__file__).resolve().parents[2] / "data" / "manifest.yaml"
+MANIFEST = embedded_manifest()
 
 
 def test_committed_manifest_regenerates_byte_identical(tmp_path: Path):

@@ -65,7 +65,7 @@ def test_path_escape_refused(tmp_path: Path) -> None:
         ("flights: [", "not valid YAML"),
         ("- 1\n- 2\n", "YAML mapping"),
         ("format: other\nflights: []\n", "format 'other'"),
-        ("format: avlogs-manifest/1\nflights:\n- {id: a, object: mug}\n", "no 'kind' key"),
+        ("format: avlogs-manifest/1\nflights:\n- {id: a, object: mug}\n", "has no 'path', 'kind', 'split', 'seed' keys; every flight needs id, path, object,"),
         (
             "format: avlogs-manifest/1\nflights:\n- {id: a, path: a.mcap, object: mug,"
             " kind: flying, split: train, seed: 0}\n",
@@ -114,4 +114,33 @@ def test_cli_simulate_and_sheet(tmp_path: Path, capsys: pytest.CaptureFixture[st
     assert main(["data", "sheet", str(out / grid.path), "--out", str(png)]) == 0
     assert png.read_bytes()[:4] == b"\x89PNG"
     assert main(["simulate", "--manifest", str(tmp_path / "none.yaml")]) == 2
-    assert "Cannot read manifest" in capsys.readouterr().err
+    assert "argument --manifest: no such file or folder" in capsys.readouterr().err
+
+
+def test_missing_key_names_only_what_is_missing(tmp_path: Path) -> None:
+    """A flight missing only ``seed`` is told so; the optional keys are not "missing"."""
+    path = tmp_path / "m.yaml"
+    path.write_text(
+        "format: avlogs-manifest/1\nflights:\n"
+        "- {id: a, path: a.mcap, object: mug, kind: free-flight, split: train}\n"
+    )
+    with pytest.raises(ConfigError) as err:
+        load_manifest(path)
+    text = str(err.value)
+    assert "flight 'a' has no 'seed' key; every flight needs" in text
+    assert "(optional: instance, params, frames, sha256)" in text
+    assert "'params'" not in text and "'frames'" not in text
+
+
+def test_verify_suggests_the_real_command(
+    tiny_dataset: tuple[Path, GenerationReport], tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    src, report = tiny_dataset
+    root = tmp_path / "data"
+    shutil.copytree(src, root)
+    path = save_manifest(report.manifest, tmp_path / "m.yaml")
+    (root / report.manifest.entries[0].path).unlink()
+    assert main(["data", "verify", "--manifest", str(path), "--root", str(root)]) == 1
+    err = capsys.readouterr().err
+    assert f"run `avlogs simulate --manifest {path} --out {root}`" in err
+    assert "MANIFEST" not in err
