@@ -9,8 +9,6 @@ Wilson interval and per-class table come from :mod:`avlogs.eval.metrics`;
 
 from __future__ import annotations
 
-import json
-import math
 import os
 from dataclasses import dataclass
 from pathlib import Path
@@ -29,6 +27,8 @@ from avlogs.eval.metrics import (
     row_normalise,
     wilson_interval,
 )
+from avlogs.io.atomic import atomic_path, write_atomic
+from avlogs.io.jsonutil import dumps_strict, replace_non_finite
 from avlogs.models.dataset import FrameSet
 from avlogs.models.inference import predict_logits
 from avlogs.models.network import PaperCnn
@@ -96,10 +96,10 @@ class OfflineResult:
         )
 
     def summary(self) -> dict[str, Any]:
-        """Return JSON-ready aggregates (NaN becomes None)."""
+        """Return JSON-ready aggregates (NaN and infinities become None)."""
         low, high = self.accuracy_ci()
         table = self.table()
-        out: dict[str, Any] = _json_safe(
+        out: dict[str, Any] = replace_non_finite(
             {
                 "mode": "offline",
                 "split": self.split,
@@ -116,18 +116,6 @@ class OfflineResult:
             }
         )
         return out
-
-
-def _json_safe(value: Any) -> Any:
-    if isinstance(value, dict):
-        return {str(k): _json_safe(v) for k, v in value.items()}
-    if isinstance(value, list | tuple):
-        return [_json_safe(v) for v in value]
-    if isinstance(value, np.integer):
-        return int(value)
-    if isinstance(value, float | np.floating):
-        return None if math.isnan(float(value)) else float(value)
-    return value
 
 
 def evaluate_offline(
@@ -209,9 +197,15 @@ def save_offline(
     Returns:
         The written paths by name.
     """
+    return _write_offline(result, Path(out_dir), {**result.summary(), **(extra or {})}, title)
+
+
+def _write_offline(
+    result: OfflineResult, out: Path, summary: dict[str, Any], title: str
+) -> dict[str, Path]:
+    """Write every file of :func:`save_offline`, each once and atomically."""
     from avlogs.eval.figures import plot_confusion
 
-    out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
     names = list(result.class_names)
     paths = {
@@ -223,13 +217,19 @@ def save_offline(
         "figure": out / "confusion.png",
     }
     idx = pd.Index(names, name="true")
-    pd.DataFrame(result.confusion, index=idx, columns=names).to_csv(paths["confusion"])
-    pd.DataFrame(row_normalise(result.confusion), index=idx, columns=names).to_csv(
-        paths["confusion_normalised"]
-    )
-    result.table().to_csv(paths["per_class"])
-    result.predictions().to_csv(paths["predictions"], index=False)
-    paths["json"].write_text(json.dumps({**result.summary(), **(extra or {})}, indent=1))
+    tables = {
+        "confusion": (pd.DataFrame(result.confusion, index=idx, columns=names), True),
+        "confusion_normalised": (
+            pd.DataFrame(row_normalise(result.confusion), index=idx, columns=names),
+            True,
+        ),
+        "per_class": (result.table(), True),
+        "predictions": (result.predictions(), False),
+    }
+    for name, (table, index) in tables.items():
+        with atomic_path(paths[name], ".csv") as tmp:
+            table.to_csv(tmp, index=index)
+    write_atomic(paths["json"], dumps_strict(summary, indent=1))
     plot_confusion(result.confusion, names, paths["figure"], title=title)
     return paths
 
@@ -310,5 +310,6 @@ def evaluate_run(
     tags = [t for t in (split, ckpt.path.stem) if t not in ("test", "best")]
     folder = Path(out) if out is not None else run / "-".join(["eval_offline", *tags])
     extra = {"checkpoint": str(ckpt.path), "epoch": ckpt.meta.get("epoch")}
-    save_offline(result, folder, title=f"{run.name} {split}", extra=extra)
-    return result, {**result.summary(), **extra}, folder
+    summary = {**result.summary(), **extra}
+    _write_offline(result, folder, summary, f"{run.name} {split}")
+    return result, summary, folder

@@ -26,6 +26,7 @@ from typing import Any, Final
 from avlogs.errors import LogFormatError
 from avlogs.io import messages as m
 from avlogs.io import schema as s
+from avlogs.io.jsonutil import dumps_strict
 from avlogs.io.reader import Flight, open_flight
 from avlogs.io.writer import FlightWriter
 from avlogs.types import FlightKind, FlightMeta, Pose
@@ -111,16 +112,16 @@ class EpisodeDecision:
     moves: int
 
     def to_json(self) -> str:
-        """Return the decision record's JSON payload (RFC 8259: no NaN)."""
+        """Return the decision record's JSON payload (RFC 8259: NaN is null)."""
         data = {
             "decided": self.decided,
             "predicted": self.predicted,
-            "probability": self.probability if math.isfinite(self.probability) else None,
+            "probability": self.probability,
             "end_reason": self.end_reason,
             "threshold": self.threshold,
             "moves": self.moves,
         }
-        return json.dumps(data)
+        return dumps_strict(data)
 
     @classmethod
     def from_json(cls, text: str) -> EpisodeDecision:
@@ -202,7 +203,7 @@ def episode_meta_extra(
         _X_SOURCE: source_flight,
         _X_MODE: mode,
         _X_END: end_reason,
-        _X_CONFIG: json.dumps(replay_config, sort_keys=True),
+        _X_CONFIG: dumps_strict(replay_config, sort_keys=True),
     }
 
 

@@ -18,6 +18,7 @@ memory stays flat however long the log is.
 from __future__ import annotations
 
 import os
+import stat
 import struct
 import tempfile
 from collections import Counter
@@ -36,6 +37,7 @@ from mcap.writer import CompressionType, Writer
 
 from avlogs.errors import LogError, LogFormatError
 from avlogs.io import schema as s
+from avlogs.io.atomic import commit_file
 from avlogs.io.writer import DEFAULT_CHUNK_SIZE_BYTES, partial_path
 
 __all__ = ["RecoverReport", "recover"]
@@ -113,6 +115,7 @@ class _Rewriter:
         self.out = out
         self.partial = partial_path(out)
         self.file = open(self.partial, "wb")  # noqa: SIM115 - closed in finish()/abort()
+        self.mode = stat.S_IMODE(os.fstat(self.file.fileno()).st_mode)  # a plain open()'s
         self.writer = Writer(
             self.file, chunk_size=DEFAULT_CHUNK_SIZE_BYTES, compression=CompressionType.NONE
         )
@@ -194,10 +197,8 @@ class _Rewriter:
 
     def finish(self) -> None:
         self.writer.finish()  # type: ignore[no-untyped-call]
-        self.file.flush()
-        os.fsync(self.file.fileno())
         self.file.close()
-        os.replace(self.partial, self.out)
+        commit_file(self.partial, self.out, mode=self.mode)
         self.done = True
 
     def abort(self) -> None:

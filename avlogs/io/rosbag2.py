@@ -15,6 +15,7 @@ import yaml
 
 from avlogs.errors import LogError
 from avlogs.io import schema as s
+from avlogs.io.atomic import atomic_path, write_atomic
 from avlogs.io.reader import open_flight
 
 __all__ = ["make_rosbag2_folder"]
@@ -37,7 +38,8 @@ def make_rosbag2_folder(
     try:
         os.link(flight.path, target)
     except OSError:
-        shutil.copyfile(flight.path, target)
+        with atomic_path(target) as tmp:
+            shutil.copyfile(flight.path, tmp)
     summary = flight.summary
     topics = [
         {
@@ -74,5 +76,5 @@ def make_rosbag2_folder(
             "ros_distro": "humble",
         }
     }
-    (out / "metadata.yaml").write_text(yaml.safe_dump(info, sort_keys=False))
+    write_atomic(out / "metadata.yaml", yaml.safe_dump(info, sort_keys=False))
     return out

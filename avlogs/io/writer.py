@@ -1,17 +1,18 @@
 """Write flight logs: MCAP, ROS 2 profile, CDR messages, atomically.
 
 A :class:`FlightWriter` writes to ``PATH.partial`` and renames it to ``PATH`` only when
-the file is complete (summary, indexes and footer written and fsynced), so a reader never
-sees half a file under the real name. Chunks are bounded (``chunk_size_bytes``, 1 MiB by
-default, about ten 856x480 JPEG frames), so a crash loses at most one chunk of the
-partial file, which ``avlogs recover`` can salvage. Chunks are not compressed: JPEG does
-not shrink under ZSTD and compressing it costs time.
+the file is complete (summary, indexes and footer written and fsynced; the folder fsynced
+after the rename), so a reader never sees half a file under the real name. Chunks are
+bounded (``chunk_size_bytes``, 1 MiB by default, about ten 856x480 JPEG frames), so a
+crash loses at most one chunk of the partial file, which ``avlogs recover`` can salvage.
+Chunks are not compressed: JPEG does not shrink under ZSTD and compressing it costs time.
 """
 
 from __future__ import annotations
 
 import contextlib
 import os
+import stat
 from pathlib import Path
 from types import TracebackType
 from typing import Any, Final, Literal
@@ -22,6 +23,7 @@ from avlogs._version import __version__
 from avlogs.errors import LogError
 from avlogs.io import messages as m
 from avlogs.io import schema as s
+from avlogs.io.atomic import commit_file
 from avlogs.io.codec import msgdef, serialize, typestore
 from avlogs.types import FlightMeta, Pose
 
@@ -99,18 +101,24 @@ class FlightWriter:
         try:
             self._partial.parent.mkdir(parents=True, exist_ok=True)
             self._file = open(self._partial, "wb")  # noqa: SIM115 - closed in close()/abort()
+            # A plain open(): the mode a new file gets here, which the log keeps.
+            self._mode = stat.S_IMODE(os.fstat(self._file.fileno()).st_mode)
         except OSError as err:
             raise LogError(f"Cannot write flight log {self.path}: {err.strerror}.") from err
-        self._mcap = Writer(
-            self._file, chunk_size=chunk_size_bytes, compression=_COMPRESSION[compression]
-        )
-        self._mcap.start(profile=s.PROFILE, library=f"{s.LIBRARY_NAME} {__version__}")
-        # Metadata first, so a file cut short still says what flight it is.
-        self._mcap.add_metadata(s.METADATA_NAME, meta_to_record(meta))
         self._schemas: dict[str, int] = {}
         self._channels: dict[str, tuple[int, str]] = {}
         self._camera_info_written = False
         self._closed = False
+        try:
+            self._mcap = Writer(
+                self._file, chunk_size=chunk_size_bytes, compression=_COMPRESSION[compression]
+            )
+            self._mcap.start(profile=s.PROFILE, library=f"{s.LIBRARY_NAME} {__version__}")
+            # Metadata first, so a file cut short still says what flight it is.
+            self._mcap.add_metadata(s.METADATA_NAME, meta_to_record(meta))
+        except BaseException:  # Ctrl-C or a bad record while starting: no empty .partial
+            self.abort()
+            raise
 
     # -- context manager -------------------------------------------------------------
     def __enter__(self) -> FlightWriter:
@@ -219,15 +227,17 @@ class FlightWriter:
 
     # -- finishing ---------------------------------------------------------------------
     def close(self) -> Path:
-        """Finish the file (summary, footer), fsync it and rename it into place."""
+        """Finish the file (summary, footer) and commit it: fsync, rename, fsync the folder.
+
+        The log gets the permissions of a file made by ``open(path, "w")`` (an existing
+        ``path`` keeps its own); see :func:`~avlogs.io.atomic.commit_file`.
+        """
         if self._closed:
             return self.path
         try:
             self._mcap.finish()  # type: ignore[no-untyped-call]
-            self._file.flush()
-            os.fsync(self._file.fileno())
             self._file.close()
-            os.replace(self._partial, self.path)
+            commit_file(self._partial, self.path, mode=self._mode)
         except OSError as err:
             self.abort()
             raise LogError(f"Cannot finish flight log {self.path}: {err.strerror}.") from err

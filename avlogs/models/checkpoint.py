@@ -7,7 +7,8 @@ A checkpoint ``NAME`` is three files in one folder:
   ``state.<param index>.<name>`` (absent for a weights-only checkpoint);
 - ``NAME.json``: format tag, the model config, the sha256 of both tensor files, and a
   free ``meta`` mapping (training config, class names, dataset key, epoch, history,
-  optimizer hyper-parameters and non-tensor state).
+  optimizer hyper-parameters and non-tensor state); strict JSON, so a NaN or infinite
+  number in ``meta`` is saved as ``null`` and comes back as None.
 
 Each file is written to a temporary name and moved into place with ``os.replace``; the
 JSON goes last and records the sha256 of the tensor files, so a checkpoint torn by a
@@ -32,6 +33,7 @@ from torch import nn
 
 from avlogs.errors import ModelError
 from avlogs.io.atomic import write_atomic
+from avlogs.io.jsonutil import dumps_strict
 from avlogs.models.config import CnnConfig
 from avlogs.models.network import PaperCnn, build_model
 
@@ -177,8 +179,9 @@ def save_checkpoint(
         record["optimizer_sha256"] = hashlib.sha256(obytes).hexdigest()
         record["optimizer"] = info
     try:
-        text = json.dumps(record, indent=1, sort_keys=True, allow_nan=True)
-    except (TypeError, ValueError) as err:
+        # Strict JSON: NaN (val_loss without a validation set) is written null.
+        text = dumps_strict(record, indent=1, sort_keys=True)
+    except (TypeError, ValueError, RecursionError) as err:
         raise ModelError(f"Checkpoint meta is not JSON-serialisable: {err}.") from err
     _write_atomic(weights, wbytes)
     if obytes is not None:

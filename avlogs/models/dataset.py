@@ -6,7 +6,7 @@ libjpeg reduced scale (1/2/4/8) whose output still covers the CNN input, resizes
 ``INTER_AREA`` (and converts to grey) exactly as :func:`~avlogs.models.preprocess` does,
 and returns a :class:`FrameSet` of uint8 NHWC images plus integer labels. The arrays are
 cached in a folder named by a key over (flight contents, preprocessing), written
-atomically (a temporary folder, then ``os.replace``), and memory-mapped on later loads,
+atomically (a temporary folder, its files fsynced, then renamed), and memory-mapped on later loads,
 so no epoch and no later run decodes JPEG again.
 
 Segmentation is a plain callable (uint8 BGR (H, W, 3) → uint8 BGR (H, W, 3)) passed in
@@ -27,7 +27,6 @@ import json
 import os
 import shutil
 import sys
-import tempfile
 from collections.abc import Callable, Sequence
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
@@ -39,7 +38,9 @@ from numpy.typing import NDArray
 
 from avlogs.errors import AvlogsError, ConfigError, ModelError
 from avlogs.io import decode_image, open_flight
+from avlogs.io.atomic import commit_dir, make_temp_dir
 from avlogs.io.images import DECODE_SCALES
+from avlogs.io.jsonutil import dumps_strict
 from avlogs.io.manifest import file_sha256, load_manifest, manifest_root, resolve_entry_path
 from avlogs.models.config import CnnConfig
 from avlogs.models.preprocess import to_batch_array
@@ -327,8 +328,8 @@ def _load_cache(folder: Path, flights: tuple[FlightRef, ...], config: CnnConfig)
 
 
 def _save_cache(folder: Path, fs: FrameSet) -> None:
-    folder.parent.mkdir(parents=True, exist_ok=True)
-    tmp = Path(tempfile.mkdtemp(prefix=folder.name + ".", suffix=".tmp", dir=folder.parent))
+    # A folder as mkdir makes one (not mkdtemp's 0700), so a shared cache is shared.
+    tmp = make_temp_dir(folder)
     try:
         np.save(tmp / "images.npy", np.ascontiguousarray(fs.images))
         np.save(tmp / "labels.npy", fs.labels)
@@ -340,10 +341,10 @@ def _save_cache(folder: Path, fs: FrameSet) -> None:
             "class_names": list(fs.class_names),
             "shape": list(fs.images.shape),
         }
-        (tmp / "index.json").write_text(json.dumps(index, indent=1))
+        (tmp / "index.json").write_text(dumps_strict(index, indent=1))
         if folder.exists():  # a damaged or concurrent copy: ours replaces it
             shutil.rmtree(folder, ignore_errors=True)
-        os.replace(tmp, folder)
+        commit_dir(tmp, folder)  # files and folders fsynced: no torn cache after a crash
     except OSError:
         shutil.rmtree(tmp, ignore_errors=True)
         if not folder.exists():

@@ -24,6 +24,7 @@ import pandas as pd
 
 from avlogs.errors import ModelError
 from avlogs.io.atomic import write_atomic
+from avlogs.io.jsonutil import dumps_strict
 from avlogs.models.checkpoint import Checkpoint, load_checkpoint
 from avlogs.models.config import CnnConfig
 from avlogs.models.network import PaperCnn
@@ -85,8 +86,8 @@ def load_run_config(run_dir: str | os.PathLike[str]) -> dict[str, Any]:
 
 
 def write_run_config(run_dir: Path, record: dict[str, Any]) -> None:
-    """Write ``config.json`` (atomically, sorted keys)."""
-    write_atomic(run_dir / RUN_CONFIG, json.dumps(record, indent=1, sort_keys=True))
+    """Write ``config.json`` (atomically, sorted keys, strict JSON: NaN as null)."""
+    write_atomic(run_dir / RUN_CONFIG, dumps_strict(record, indent=1, sort_keys=True))
 
 
 def history_frame(rows: list[dict[str, float]]) -> pd.DataFrame:

@@ -185,9 +185,9 @@ def train(
                 "its preprocessing changed). Use the same data or a new --out."
             )
         model.load_state_dict(ckpt.state_dict, strict=True)
-        history = [dict(r) for r in ckpt.meta["history"]]
+        history = [_history_row(r) for r in ckpt.meta["history"]]
         best_epoch = int(ckpt.meta["best_epoch"])
-        best_acc = float(ckpt.meta["best_accuracy"])
+        best_acc = _number(ckpt.meta["best_accuracy"], -math.inf)
         start = int(ckpt.meta["epoch"]) + 1
     # Written once the resumed state is known to fit, so a refused resume changes nothing.
     (run / "checkpoints").mkdir(parents=True, exist_ok=True)
@@ -313,6 +313,16 @@ def train(
         epochs_run=epochs_run,
         seconds=time.perf_counter() - t_start,
     )
+
+
+def _number(value: Any, missing: float = math.nan) -> float:
+    """A float of a checkpoint's JSON, where null stands for a non-finite number."""
+    return missing if value is None else float(value)
+
+
+def _history_row(row: dict[str, Any]) -> dict[str, float]:
+    """A history row as saved in a checkpoint, its nulls (NaN: no validation) back to NaN."""
+    return {k: (int(v) if k == "epoch" else _number(v)) for k, v in row.items()}
 
 
 def _cpu_copy(model: PaperCnn) -> PaperCnn:

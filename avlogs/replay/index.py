@@ -22,6 +22,7 @@ import numpy as np
 from avlogs.errors import ReplayError
 from avlogs.io import Flight
 from avlogs.io.atomic import write_atomic
+from avlogs.io.jsonutil import dumps_strict
 from avlogs.io.manifest import file_sha256
 from avlogs.types import FlightKind, GridSpec
 
@@ -89,8 +90,8 @@ class ViewIndex:
         return abs(cell[0]) <= self.grid.half_x and abs(cell[1]) <= self.grid.half_y
 
     def to_json(self) -> str:
-        """Serialise (the saved artefact)."""
-        return json.dumps(
+        """Serialise (the saved artefact; strict JSON)."""
+        return dumps_strict(
             {
                 "version": INDEX_VERSION,
                 "flight_sha256": self.flight_sha256,

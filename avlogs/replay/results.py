@@ -11,6 +11,7 @@ import pandas as pd
 
 from avlogs.errors import ReplayError
 from avlogs.io.atomic import atomic_path, write_atomic
+from avlogs.io.jsonutil import dumps_strict
 from avlogs.replay.run import RESULT_COLUMNS
 
 __all__ = ["CONFIG_FILE", "RESULTS_FILE", "load_results", "save_results"]
@@ -20,12 +21,13 @@ CONFIG_FILE: Final = "config.json"
 
 
 def save_results(out: str | os.PathLike[str], table: pd.DataFrame, config: dict[str, Any]) -> Path:
-    """Write the table (parquet) and the full config (JSON) atomically into ``out``."""
+    """Write the table (parquet) and the full config (strict JSON) atomically into ``out``."""
     folder = Path(out)
     folder.mkdir(parents=True, exist_ok=True)
     with atomic_path(folder / RESULTS_FILE) as tmp:
         table.to_parquet(tmp, index=False)
-    write_atomic(folder / CONFIG_FILE, json.dumps(config, indent=1, sort_keys=True, default=str))
+    text = dumps_strict(config, indent=1, sort_keys=True, default=str)
+    write_atomic(folder / CONFIG_FILE, text)
     return folder
 
 

@@ -9,7 +9,6 @@ never episodes or frames, which are not independent (DESIGN.md section 8).
 
 from __future__ import annotations
 
-import json
 import os
 from dataclasses import asdict
 from pathlib import Path
@@ -18,6 +17,7 @@ from typing import Any, Final
 import numpy as np
 import pandas as pd
 
+from avlogs.checks import check_number
 from avlogs.errors import AvlogsError, ReportError
 from avlogs.eval.episodes import (
     ModeSummary,
@@ -33,6 +33,7 @@ from avlogs.eval.fidelity import replay_fidelity
 from avlogs.eval.figures import plot_training_curves
 from avlogs.eval.metrics import classification_table
 from avlogs.io.atomic import write_atomic
+from avlogs.io.jsonutil import dumps_strict
 from avlogs.replay.results import load_results
 from avlogs.report.figures import (
     plot_confusion_panels,
@@ -50,7 +51,8 @@ PAPER_ACCURACY: Final = {"offline": 0.8432, "passive": 0.8814, "active": 0.9566}
 _MODE_ORDER: Final = ("offline", "passive", "active", "random", "oracle")
 
 #: Columns of the report's accuracy table (``summary.json``'s ``accuracy``), one row a
-#: mode; fractions, NaN where a mode has no such number (offline frames never move).
+#: mode; fractions, NaN where a mode has no such number (offline frames never move),
+#: written ``null`` in ``summary.json``.
 ACCURACY_COLUMNS: Final = (
     "mode",
     "accuracy",
@@ -95,6 +97,18 @@ def _offline(run: Path, class_names: list[str], n_boot: int) -> dict[str, Any] |
     }
 
 
+def _check_distinct(dirs: list[Path]) -> None:
+    seen: dict[Path, Path] = {}
+    for folder in dirs:
+        key = folder.resolve()
+        if key in seen:
+            raise ReportError(
+                f"Results folder {folder} is given twice (also as {seen[key]}); pass each"
+                " folder once, or its episodes would count twice."
+            )
+        seen[key] = folder
+
+
 def _load_all(results_dirs: list[Path]) -> tuple[pd.DataFrame, dict[str, Any]]:
     if not results_dirs:
         raise ReportError("No results to report; pass the folders written by `avlogs replay`.")
@@ -130,9 +144,15 @@ def build_report(
     """Write ``out/report.md``, ``out/report.html``, ``out/summary.json`` and figures.
 
     Raises:
-        ReportError: No results, results of different models, or a damaged input.
+        ReportError: No results, a folder given twice, results of different models, a
+            missing run folder, a bad ``n_boot``, or a damaged input. Nothing is written
+            then.
     """
+    check_number(ReportError, "n_boot (--bootstrap)", n_boot, 1, integer=True)
     dirs = [Path(d) for d in results_dirs]
+    _check_distinct(dirs)
+    if run_dir is not None and not Path(run_dir).is_dir():
+        raise ReportError(f"The training run {run_dir} is not a folder; pass --run RUN_DIR.")
     results, cfg = _load_all(dirs)
     # Closed-loop episodes are compared with the replayed ones (replay fidelity); the
     # tables, confusions and sweep show the replay (or the closed loop when alone).
@@ -145,7 +165,6 @@ def build_report(
     class_names = list(cfg["class_names"])
     run = Path(run_dir) if run_dir is not None else Path(cfg["run"])
     folder = Path(out)
-    folder.mkdir(parents=True, exist_ok=True)
     main_thr = float(cfg["thresholds"][0])
     at_main = results[np.isclose(results["threshold"], main_thr)]
     modes = [m for m in _MODE_ORDER if m in set(at_main["mode"])]
@@ -174,6 +193,7 @@ def build_report(
                 at_main[at_main["mode"] == a], at_main[at_main["mode"] == b], n_boot=n_boot
             )
             comparisons[f"{a} - {b}"] = {"difference": d, "ci_low": ci[0], "ci_high": ci[1]}
+    folder.mkdir(parents=True, exist_ok=True)  # every input is read and checked by now
     figures: dict[str, Path] = {}
     panels = []
     if offline is not None:
@@ -226,18 +246,15 @@ def build_report(
         "results": [str(d) for d in dirs],
     }
     page = build_page(summary, acc_table, per_class, reasons, sweep, cfg, verdict(comparisons))
-    _write(folder / "summary.json", json.dumps(summary, indent=1, default=_json_default))
+    # Strict JSON: the NaN of the table (a mode without such a number) is written null.
+    _write(folder / "summary.json", dumps_strict(summary, indent=1, default=_json_default))
     _write(folder / "report.md", render_markdown(page, {k: v.name for k, v in figures.items()}))
     _write(folder / "report.html", render_html(page, {k: data_uri(v) for k, v in figures.items()}))
     return folder / "report.html"
 
 
 def _json_default(value: Any) -> Any:
-    if isinstance(value, np.generic):
-        return value.item()
-    if isinstance(value, np.ndarray):
-        return value.tolist()
-    return str(value)
+    return str(value)  # numpy values are converted by dumps_strict already
 
 
 def _write(path: Path, text: str) -> None:

@@ -16,6 +16,7 @@ import numpy.typing as npt
 
 from avlogs.errors import SimError
 from avlogs.io import decode_image, encode_png, open_flight, schema
+from avlogs.io.atomic import write_atomic
 from avlogs.types import FlightKind, GridSpec, Pose
 
 __all__ = ["cell_of_pose", "make_grid_sheet"]
@@ -41,7 +42,7 @@ def make_grid_sheet(
 
     Args:
         flight_path: A grid-scan flight log.
-        out_path: PNG to write.
+        out_path: PNG to write (atomically).
         columns: At most this many cells across; cells are subsampled evenly, keeping
             the centre and both edges.
         tile_width_px: Width of one tile (px); height follows the camera's aspect.
@@ -118,7 +119,4 @@ def make_grid_sheet(
                 )
             if ix == 0 and iy == 0:
                 cv2.rectangle(sheet, (x0, y0), (x0 + tw - 1, y0 + th - 1), (0, 200, 0), 2)
-    out = Path(out_path)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    out.write_bytes(encode_png(sheet))
-    return out
+    return write_atomic(out_path, encode_png(sheet))

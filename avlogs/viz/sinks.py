@@ -21,6 +21,7 @@ from pathlib import Path
 
 from avlogs.errors import ViewError
 from avlogs.io import open_flight
+from avlogs.io.atomic import commit_file
 from avlogs.viz import entities as e
 from avlogs.viz._rerun import import_rerun, rerun_cli
 from avlogs.viz.config import ViewConfig
@@ -186,8 +187,10 @@ def record_flights(
 
 def _finish(parts: list[Path], target: Path, tmpdir: Path) -> None:
     """Move one part into place, or merge several into ``target`` (atomically)."""
+    # rerun wrote the parts, with whatever mode it chose: commit_file gives the output
+    # the mode of any new file there (or keeps an existing one's), fsynced.
     if len(parts) == 1:
-        os.replace(parts[0], target)
+        commit_file(parts[0], target)
         return
     merged = tmpdir / "merged.rrd"
     cmd = [str(rerun_cli()), "rrd", "merge", *map(str, parts), "-o", str(merged)]
@@ -198,7 +201,7 @@ def _finish(parts: list[Path], target: Path, tmpdir: Path) -> None:
             f"Merging {len(parts)} recordings into {target} failed (rerun rrd merge exit"
             f" {res.returncode}: {' | '.join(tail)}). View fewer flights per file."
         )
-    os.replace(merged, target)
+    commit_file(merged, target)
 
 
 def _unique_id(name: str, used: set[str]) -> str:

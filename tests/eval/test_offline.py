@@ -10,7 +10,7 @@ import pandas as pd
 import pytest
 
 from avlogs.errors import EvalError
-from avlogs.eval import evaluate_offline, save_offline
+from avlogs.eval import OfflineResult, evaluate_offline, save_offline
 from avlogs.models import CnnConfig, FlightRef, FrameSet, build_model
 
 CFG = CnnConfig(height_px=30, width_px=40, class_names=("pen", "box", "mug"))
@@ -48,6 +48,29 @@ def test_evaluate_and_save(tmp_path: Path):
     per_class = pd.read_csv(paths["per_class"], index_col=0)
     assert per_class["support"].tolist() == [4, 4, 4]
     assert len(pd.read_csv(paths["predictions"])) == 12
+
+
+def test_undefined_metrics_are_null_in_strict_json(tmp_path: Path):
+    # No frame is a mug and none is predicted one: its precision and recall are NaN.
+    res = OfflineResult(
+        class_names=CFG.class_names,
+        y_true=np.array([0, 0, 1, 1], np.int64),
+        y_pred=np.array([0, 1, 1, 1], np.int64),
+        proba=np.eye(3, dtype=np.float32)[[0, 1, 1, 1]],
+        flight_ids=("f0", "f0", "f1", "f1"),
+    )
+    paths = save_offline(res, tmp_path / "out", extra={"epoch": 2, "loss": float("inf")})
+
+    def reject(token: str) -> None:
+        raise ValueError(f"offline.json holds the non-standard JSON token {token}")
+
+    summary = json.loads(paths["json"].read_text(), parse_constant=reject)
+    assert summary["per_class"]["mug"]["recall"] is None
+    assert summary["per_class"]["pen"]["recall"] == pytest.approx(0.5)
+    assert summary["epoch"] == 2 and summary["loss"] is None
+    assert sorted(p.name for p in (tmp_path / "out").iterdir()) == sorted(
+        p.name for p in paths.values()
+    )  # each file once, no temporary left
 
 
 def test_errors():

@@ -5,6 +5,7 @@ from __future__ import annotations
 import json
 from dataclasses import replace
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 import pandas as pd
@@ -85,6 +86,32 @@ def test_seed_changes_weights_and_no_val_uses_train_accuracy(tmp_path: Path):
     )
     assert np.isnan(r0.history["val_accuracy"][0])
     assert r0.best_accuracy == r0.history["train_accuracy"][0]
+
+
+def reject_constant(token: str) -> Any:
+    raise ValueError(f"non-standard JSON token {token}")
+
+
+def test_checkpoint_json_is_strict_and_its_nulls_resume_as_nan(tmp_path: Path):
+    # No validation set: val_loss and val_accuracy are NaN in every history row.
+    full = train(CFG, replace(TC, epochs=2), frames(), None, tmp_path / "full", progress=False)
+    train(CFG, replace(TC, epochs=1), frames(), None, tmp_path / "cut", progress=False)
+    for name in ("best", "last"):
+        text = (tmp_path / "cut" / "checkpoints" / f"{name}.json").read_text()
+        record = json.loads(text, parse_constant=reject_constant)  # no NaN/Infinity tokens
+        row = record["meta"]["history"][0]
+        assert row["val_loss"] is None and row["val_accuracy"] is None
+    config = (tmp_path / "cut" / "config.json").read_text()
+    json.loads(config, parse_constant=reject_constant)
+    resumed = train(
+        CFG, replace(TC, epochs=2), frames(), None, tmp_path / "cut", resume=True, progress=False
+    )
+    assert resumed.epochs_run == 1 and resumed.best_accuracy == full.best_accuracy
+    cols = ["epoch", "train_loss", "train_accuracy", "val_loss", "val_accuracy"]
+    pd.testing.assert_frame_equal(full.history[cols], resumed.history[cols])
+    assert resumed.history["val_accuracy"].isna().all()
+    metrics = pd.read_csv(tmp_path / "cut" / "metrics.csv")
+    assert metrics["val_loss"].isna().all() and metrics["epoch"].tolist() == [1, 2]
 
 
 def test_augment_is_seeded_and_bounded():

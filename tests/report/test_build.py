@@ -4,7 +4,6 @@ numbers that agree with the results table; every error path with its message."""
 from __future__ import annotations
 
 import json
-import math
 import shutil
 from pathlib import Path
 from typing import Any
@@ -101,7 +100,7 @@ def test_numbers_agree_with_the_results(replayed: Path, report: Path):
     assert all(list(r) == list(ACCURACY_COLUMNS) for r in rows.values())
     assert rows["offline"]["accuracy"] == pytest.approx(4 / 6)
     assert (rows["offline"]["samples"], rows["offline"]["flights"]) == (6, 2)
-    assert math.isnan(rows["offline"]["mean_moves"])
+    assert rows["offline"]["mean_moves"] is None  # NaN in the table, null in strict JSON
     md = (report / "report.md").read_text()
     for mode in ("passive", "active", "random", "oracle"):
         t = at_main[at_main["mode"] == mode]
@@ -110,11 +109,23 @@ def test_numbers_agree_with_the_results(replayed: Path, report: Path):
         assert r["samples"] == len(t) == 4 and r["flights"] == 1
         assert r["decided"] == pytest.approx(t["decided"].mean())
         assert r["mean_moves"] == pytest.approx(t["moves"].mean())
-        assert r["paper"] == PAPER_ACCURACY.get(mode) or math.isnan(r["paper"])
+        assert r["paper"] == PAPER_ACCURACY.get(mode)  # None where the paper has none
         assert f"| {mode} | {100 * r['accuracy']:.1f}% |" in md
         assert summary["end_reasons"][mode] == t["end_reason"].value_counts().to_dict()
     assert [r["threshold"] for r in summary["sweep"]] == [SWEEP_THRESHOLD, MAIN_THRESHOLD]
     assert summary["sweep"][1]["accuracy"] == pytest.approx(rows["active"]["accuracy"])
+
+
+def reject_constant(token: str) -> Any:
+    raise ValueError(f"summary.json holds the non-standard JSON token {token}")
+
+
+def test_summary_json_is_strict_json(report: Path):
+    text = (report / "summary.json").read_text()
+    summary = json.loads(text, parse_constant=reject_constant)  # no NaN/Infinity tokens
+    offline = next(r for r in summary["accuracy"] if r["mode"] == "offline")
+    assert offline["decided"] is None and offline["mean_moves"] is None
+    assert [p.name for p in report.iterdir() if p.name.startswith(".")] == []  # no temp files
 
 
 def test_report_of_tables_escapes_and_skips_absent_sections(make_results, tmp_path: Path):
