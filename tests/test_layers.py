@@ -19,6 +19,7 @@ RANKS = {
     "types": 1,
     "executor": 1,
     "checks": 0,
+    "_lazy": 0,
     "io": 2,
     "perception": 3,
     "sim": 3,

@@ -11,16 +11,21 @@ runs a trained CNN on held-out frames (the paper's offline mode) into an
 
 from __future__ import annotations
 
-from avlogs.eval.figures import plot_confusion, plot_training_curves
-from avlogs.eval.metrics import (
-    accuracy,
-    classification_table,
-    confusion_matrix,
-    precision_recall,
-    row_normalise,
-    wilson_interval,
-)
-from avlogs.eval.offline import OfflineResult, evaluate_offline, save_offline
+from typing import TYPE_CHECKING
+
+from avlogs._lazy import attach
+
+if TYPE_CHECKING:
+    from avlogs.eval.figures import plot_confusion, plot_training_curves
+    from avlogs.eval.metrics import (
+        accuracy,
+        classification_table,
+        confusion_matrix,
+        precision_recall,
+        row_normalise,
+        wilson_interval,
+    )
+    from avlogs.eval.offline import OfflineResult, evaluate_offline, save_offline
 
 __all__ = [
     "OfflineResult",
@@ -35,3 +40,5 @@ __all__ = [
     "save_offline",
     "wilson_interval",
 ]
+
+__getattr__, __dir__ = attach(__name__, __file__)

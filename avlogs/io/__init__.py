@@ -8,22 +8,34 @@ frame by log time, reduced-scale JPEG decoding. Topic and metadata names are in
 
 from __future__ import annotations
 
-from avlogs.io import schema
-from avlogs.io.images import decode_image, encode_jpeg, encode_png
-from avlogs.io.manifest import (
-    Manifest,
-    ManifestEntry,
-    file_sha256,
-    load_manifest,
-    manifest_root,
-    resolve_entry_path,
-    save_manifest,
-    verify_manifest,
-)
-from avlogs.io.poses import PoseTrack, match_pose
-from avlogs.io.reader import Flight, FlightSummary, Frame, TopicInfo, meta_from_record, open_flight
-from avlogs.io.rosbag2 import make_rosbag2_folder
-from avlogs.io.writer import FlightWriter, meta_to_record, partial_path
+from typing import TYPE_CHECKING
+
+from avlogs._lazy import attach
+
+if TYPE_CHECKING:
+    from avlogs.io import schema
+    from avlogs.io.images import decode_image, encode_jpeg, encode_png
+    from avlogs.io.manifest import (
+        Manifest,
+        ManifestEntry,
+        file_sha256,
+        load_manifest,
+        manifest_root,
+        resolve_entry_path,
+        save_manifest,
+        verify_manifest,
+    )
+    from avlogs.io.poses import PoseTrack, match_pose
+    from avlogs.io.reader import (
+        Flight,
+        FlightSummary,
+        Frame,
+        TopicInfo,
+        meta_from_record,
+        open_flight,
+    )
+    from avlogs.io.rosbag2 import make_rosbag2_folder
+    from avlogs.io.writer import FlightWriter, meta_to_record, partial_path
 
 __all__ = [
     "Flight",
@@ -51,3 +63,5 @@ __all__ = [
     "schema",
     "verify_manifest",
 ]
+
+__getattr__, __dir__ = attach(__name__, __file__)

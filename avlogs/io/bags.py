@@ -56,14 +56,7 @@ __all__ = [
 BODY_TO_OPTICAL_XYZW: Final = (-0.5, 0.5, -0.5, 0.5)
 
 #: bebop_autonomy topic names.
-DEFAULT_TOPICS: Final = {
-    "image": ("/bebop/image_raw/compressed", "/bebop/image_raw"),
-    "pose": "/bebop/odom",
-    "cmd": "/bebop/cmd_vel",
-    "takeoff": "/bebop/takeoff",
-    "land": "/bebop/land",
-    "camera_info": "/bebop/camera_info",
-}
+DEFAULT_TOPICS: Final = s.BEBOP_TOPICS
 
 _IMAGE = "sensor_msgs/msg/Image"
 _COMPRESSED = "sensor_msgs/msg/CompressedImage"

@@ -13,12 +13,13 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from functools import cache
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from mcap.decoder import DecoderFactory
 from mcap.records import Schema
-from rosbags.typesys import Stores, get_typestore
-from rosbags.typesys.store import Typestore
+
+if TYPE_CHECKING:
+    from rosbags.typesys.store import Typestore
 
 from avlogs.io import schema as s
 
@@ -27,7 +28,9 @@ __all__ = ["CdrDecoderFactory", "deserialize", "msgdef", "serialize", "typestore
 
 @cache
 def typestore() -> Typestore:
-    """Return the shared ROS 2 (Humble) typestore."""
+    """Return the shared ROS 2 (Humble) typestore (built on first use: 0.1 s)."""
+    from rosbags.typesys import Stores, get_typestore
+
     return get_typestore(Stores.ROS2_HUMBLE)
 
 

@@ -2,11 +2,12 @@
 
 from __future__ import annotations
 
+import bisect
 import json
+from collections.abc import Sequence
 from typing import Any
 
 from avlogs.io import schema as s
-from avlogs.io.poses import match_pose
 from avlogs.io.reader import Flight
 
 __all__ = ["describe_flight"]
@@ -56,18 +57,23 @@ def describe_flight(
     if image is None or frames == 0:
         return out
     flight.require_topic(image_topic, s.TYPE_COMPRESSED_IMAGE, "--image-topic")
-    # Frame stamps come from the index-ordered raw messages; images are not decoded.
-    stamps = [
-        f.stamp_ns
-        for f in flight.iter_frames(image_topic=image_topic, pose_topic=None, decode=False)
-    ]
+    # Frame stamps come from the index-ordered raw messages' headers; nothing is decoded.
+    stamps = flight.header_stamps(image_topic)
     if len(stamps) > 1 and stamps[-1] > stamps[0]:
         out["frame_rate_hz"] = round((len(stamps) - 1) / ((stamps[-1] - stamps[0]) / 1e9), 3)
     if summ.topic(pose_topic) is not None:
-        track = flight.read_poses(pose_topic)
-        out["poses"] = len(track)
-        covered = sum(
-            1 for t in stamps if match_pose(track, t, "nearest", pose_tolerance_ns)[0] is not None
-        )
+        poses = flight.read_pose_stamps(pose_topic)
+        out["poses"] = len(poses)
+        covered = sum(1 for t in stamps if _near(poses, t, pose_tolerance_ns))
         out["pose_coverage"] = round(covered / len(stamps), 6)
     return out
+
+
+def _near(sorted_stamps: Sequence[int], t: int, tolerance_ns: int) -> bool:
+    """Whether a stamp lies within ``tolerance_ns`` of ``t`` (the rule of
+    :func:`~avlogs.io.poses.match_pose` with ``"nearest"``)."""
+    j = bisect.bisect_left(sorted_stamps, t)
+    return any(
+        0 <= k < len(sorted_stamps) and abs(sorted_stamps[k] - t) <= tolerance_ns
+        for k in (j - 1, j)
+    )

@@ -8,6 +8,7 @@ import numpy as np
 
 from avlogs.io import schema as s
 from avlogs.io.codec import typestore
+from avlogs.io.stamps import ns_from_stamp
 from avlogs.types import CameraModel, Pose
 
 __all__ = [
@@ -36,11 +37,6 @@ def _header(stamp_ns: int, frame_id: str) -> Any:
     return t["std_msgs/msg/Header"](
         stamp=t["builtin_interfaces/msg/Time"](sec=sec, nanosec=nanosec), frame_id=frame_id
     )
-
-
-def ns_from_stamp(stamp: Any) -> int:
-    """Return a ``builtin_interfaces/msg/Time`` as integer nanoseconds."""
-    return int(stamp.sec) * _NS_PER_S + int(stamp.nanosec)
 
 
 def build_compressed_image(

@@ -19,7 +19,8 @@ from typing import Final, Literal
 import numpy as np
 import numpy.typing as npt
 
-from avlogs.errors import LogFormatError
+from avlogs.io import schema as s
+from avlogs.io.stamps import check_stamp_order
 from avlogs.types import Pose
 
 __all__ = ["DEFAULT_POSE_TOLERANCE_NS", "PoseMatch", "PoseTrack", "match_pose", "slerp"]
@@ -27,7 +28,7 @@ __all__ = ["DEFAULT_POSE_TOLERANCE_NS", "PoseMatch", "PoseTrack", "match_pose", 
 PoseMatch = Literal["nearest", "interpolate"]
 
 #: 100 ms: a Bebop publishes odometry at 5 Hz or more.
-DEFAULT_POSE_TOLERANCE_NS: Final = 100_000_000
+DEFAULT_POSE_TOLERANCE_NS: Final = s.DEFAULT_POSE_TOLERANCE_NS
 
 
 @dataclass(frozen=True, slots=True)
@@ -67,17 +68,8 @@ class PoseTrack:
         source: str = "",
     ) -> PoseTrack:
         """Build a track, refusing stamps that go backwards."""
+        check_stamp_order(stamps_ns, topic, source)
         stamps = np.asarray(stamps_ns, dtype=np.int64).reshape(-1)
-        if stamps.size > 1:
-            back = np.flatnonzero(np.diff(stamps) < 0)
-            if back.size:
-                i = int(back[0])
-                raise LogFormatError(
-                    f"Pose topic {topic!r} in {source} has non-monotonic stamps: message {i + 1}"
-                    f" at {int(stamps[i + 1])} ns comes after {int(stamps[i])} ns"
-                    f" ({back.size} backward steps). Poses must be in stamp order; re-stamp"
-                    " or sort the odometry before importing."
-                )
         return cls(
             stamps_ns=stamps,
             positions_m=np.asarray(positions_m, dtype=np.float64).reshape(-1, 3),

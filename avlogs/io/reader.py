@@ -17,18 +17,14 @@ import os
 from collections.abc import Iterator, Sequence
 from dataclasses import dataclass, field, replace
 from pathlib import Path
-from typing import Any, Final
+from typing import TYPE_CHECKING, Any, Final
 
-import cv2
-import numpy as np
-import numpy.typing as npt
 from mcap.records import Channel, Message, Schema
 from rosbags.serde import SerdeError
 
 from avlogs.errors import LogError, LogFormatError, TopicNotFoundError
 from avlogs.io import schema as s
 from avlogs.io.codec import deserialize, typestore
-from avlogs.io.images import decode_image
 from avlogs.io.mcapfile import (
     check_file,
     check_summary,
@@ -36,9 +32,9 @@ from avlogs.io.mcapfile import (
     mcap_errors,
     open_reader,
 )
-from avlogs.io.messages import ns_from_stamp
-from avlogs.io.poses import DEFAULT_POSE_TOLERANCE_NS, PoseMatch, PoseTrack, match_pose
 from avlogs.io.prefetch import prefetch
+from avlogs.io.schema import DEFAULT_POSE_TOLERANCE_NS
+from avlogs.io.stamps import check_stamp_order, header_stamp_ns, ns_from_stamp
 from avlogs.types import (
     CameraModel,
     FlightKind,
@@ -48,6 +44,12 @@ from avlogs.types import (
     Pose,
     Split,
 )
+
+if TYPE_CHECKING:  # numpy and the pose track load only when frames or poses are read
+    import numpy as np
+    import numpy.typing as npt
+
+    from avlogs.io.poses import PoseMatch, PoseTrack
 
 __all__ = ["Flight", "FlightSummary", "Frame", "TopicInfo", "meta_from_record", "open_flight"]
 
@@ -284,6 +286,10 @@ class Flight:
             ) from err
 
     def _decode_image(self, frame: Frame, scale: int, grey: bool) -> Frame:
+        import cv2  # only when images are decoded: `avlogs info` never loads OpenCV
+
+        from avlogs.io.images import decode_image
+
         try:
             image = decode_image(frame.data, scale=scale, grey=grey)
         except cv2.error as err:  # OpenCV refuses some bytes (e.g. none) instead of failing
@@ -301,6 +307,39 @@ class Flight:
             LogFormatError: ``topic`` is of another type, or its stamps go backwards.
         """
         return self._read_track(self._require_pose_topic(topic), None, None)
+
+    def header_stamps(self, topic: str) -> list[int]:
+        """The header stamps (ns) of ``topic``'s messages, in log-time order.
+
+        For topics whose messages start with a ``std_msgs/Header`` (images, poses,
+        camera info). Plain CDR is read without decoding the rest of the message
+        (:mod:`avlogs.io.stamps`); other bytes are decoded.
+
+        Raises:
+            TopicNotFoundError: The log has no ``topic``.
+        """
+        info = self.summary.topic(topic)
+        if info is None:
+            have = [t.topic for t in self.summary.topics]
+            raise TopicNotFoundError(f"Topic {topic!r} not in {self.path}; it has {have}.")
+        out = []
+        for _, _, message in self.iter_raw([topic]):
+            ns = header_stamp_ns(message.data)
+            if ns is None:
+                ns = ns_from_stamp(self._decode(message.data, info.msgtype).header.stamp)
+            out.append(ns)
+        return out
+
+    def read_pose_stamps(self, topic: str = s.TOPIC_POSE) -> list[int]:
+        """The stamps of :meth:`read_poses` without the poses: fast, for ``avlogs info``.
+
+        Raises:
+            TopicNotFoundError: The log has no ``topic``.
+            LogFormatError: ``topic`` is of another type, or its stamps go backwards.
+        """
+        stamps = self.header_stamps(self._require_pose_topic(topic).topic)
+        check_stamp_order(stamps, topic, str(self.path))
+        return stamps
 
     def _require_pose_topic(self, topic: str) -> TopicInfo:
         info = self.summary.topic(topic)
@@ -371,6 +410,8 @@ class Flight:
         pose_tolerance_ns: int,
     ) -> Frame:
         """Build the frame of an image message, pose matched, image not yet decoded."""
+        from avlogs.io.poses import match_pose
+
         msg = self._decode(message.data, s.TYPE_COMPRESSED_IMAGE)
         stamp_ns = ns_from_stamp(msg.header.stamp)
         pose, dt = (None, None)
@@ -417,6 +458,8 @@ class Flight:
         return self._read_track(info, t_ns - 2 * tol_ns, t_ns + 2 * tol_ns + 1)
 
     def _read_track(self, info: TopicInfo, start_ns: int | None, end_ns: int | None) -> PoseTrack:
+        from avlogs.io.poses import PoseTrack
+
         stamps: list[int] = []
         positions: list[tuple[float, float, float]] = []
         quats: list[tuple[float, float, float, float]] = []

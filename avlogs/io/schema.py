@@ -91,3 +91,17 @@ FORMAT_VERSION: Final = "1"
 
 #: The 8-byte MCAP magic that starts and ends every complete file.
 MCAP_MAGIC: Final = b"\x89MCAP0\r\n"
+
+#: 100 ms: a frame and a pose within this time belong together (a Bebop publishes
+#: odometry at 5 Hz or more).
+DEFAULT_POSE_TOLERANCE_NS: Final = 100_000_000
+
+#: The bebop_autonomy driver's topic names: what ``avlogs import`` reads by default.
+BEBOP_TOPICS: Final = {
+    "image": ("/bebop/image_raw/compressed", "/bebop/image_raw"),
+    "pose": "/bebop/odom",
+    "cmd": "/bebop/cmd_vel",
+    "takeoff": "/bebop/takeoff",
+    "land": "/bebop/land",
+    "camera_info": "/bebop/camera_info",
+}

@@ -18,40 +18,45 @@ comes from :mod:`avlogs.perception`, the one layer below this one besides io.
 
 from __future__ import annotations
 
-from avlogs.models.checkpoint import Checkpoint, load_checkpoint, load_model, save_checkpoint
-from avlogs.models.config import CnnConfig
-from avlogs.models.dataset import (
-    FlightRef,
-    FrameSet,
-    choose_decode_scale,
-    default_cache_dir,
-    hold_out_flights,
-    load_flight_refs,
-    load_frame_set,
-)
-from avlogs.models.inference import FastClassifier, evaluate_frames, predict_logits
-from avlogs.models.network import PaperCnn, build_model, check_input, predict_proba
-from avlogs.models.preprocess import preprocess, to_batch_array, to_input
-from avlogs.models.run_folder import (
-    METRIC_COLUMNS,
-    TrainedRun,
-    load_run_config,
-    load_trained,
-    resolve_checkpoint,
-)
-from avlogs.models.runtime import resolve_device, set_torch_threads
-from avlogs.models.setup import (
-    SEGMENTATIONS,
-    TrainingPlan,
-    TrainOptions,
-    make_segmenter,
-    prepare_training,
-    run_training,
-    train_from_manifest,
-    training_summary,
-)
-from avlogs.models.train import TrainResult, train
-from avlogs.models.train_config import TRAIN_PRESETS, AugmentConfig, TrainConfig
+from typing import TYPE_CHECKING
+
+from avlogs._lazy import attach
+
+if TYPE_CHECKING:
+    from avlogs.models.checkpoint import Checkpoint, load_checkpoint, load_model, save_checkpoint
+    from avlogs.models.config import CnnConfig
+    from avlogs.models.dataset import (
+        FlightRef,
+        FrameSet,
+        choose_decode_scale,
+        default_cache_dir,
+        hold_out_flights,
+        load_flight_refs,
+        load_frame_set,
+    )
+    from avlogs.models.inference import FastClassifier, evaluate_frames, predict_logits
+    from avlogs.models.network import PaperCnn, build_model, check_input, predict_proba
+    from avlogs.models.preprocess import preprocess, to_batch_array, to_input
+    from avlogs.models.run_folder import (
+        METRIC_COLUMNS,
+        TrainedRun,
+        load_run_config,
+        load_trained,
+        resolve_checkpoint,
+    )
+    from avlogs.models.runtime import resolve_device, set_torch_threads
+    from avlogs.models.setup import (
+        SEGMENTATIONS,
+        TrainingPlan,
+        TrainOptions,
+        make_segmenter,
+        prepare_training,
+        run_training,
+        train_from_manifest,
+        training_summary,
+    )
+    from avlogs.models.train import TrainResult, train
+    from avlogs.models.train_config import TRAIN_PRESETS, AugmentConfig, TrainConfig
 
 __all__ = [
     "METRIC_COLUMNS",
@@ -97,3 +102,5 @@ __all__ = [
     "train_from_manifest",
     "training_summary",
 ]
+
+__getattr__, __dir__ = attach(__name__, __file__)

@@ -11,39 +11,44 @@ everything is a function of its arguments, so results can be cached per view key
 
 from __future__ import annotations
 
-from avlogs.perception.pipeline import (
-    PERCEPTION_VERSION,
-    Classifier,
-    Perception,
-    PerceptionConfig,
-    PerceptionInput,
-    perceive,
-)
-from avlogs.perception.regions import (
-    CentroidRule,
-    RegionConfig,
-    RegionRule,
-    SalientRegion,
-    StrengthRule,
-    ThresholdRule,
-    find_regions,
-    inhibit,
-    next_region,
-)
-from avlogs.perception.saliency import (
-    SaliencyConfig,
-    SaliencyMethod,
-    compute_saliency,
-    spectral_residual,
-)
-from avlogs.perception.segmentation import (
-    ComponentRule,
-    Segmentation,
-    SegmentationConfig,
-    SegmentationMethod,
-    iou,
-    segment,
-)
+from typing import TYPE_CHECKING
+
+from avlogs._lazy import attach
+
+if TYPE_CHECKING:
+    from avlogs.perception.pipeline import (
+        PERCEPTION_VERSION,
+        Classifier,
+        Perception,
+        PerceptionConfig,
+        PerceptionInput,
+        perceive,
+    )
+    from avlogs.perception.regions import (
+        CentroidRule,
+        RegionConfig,
+        RegionRule,
+        SalientRegion,
+        StrengthRule,
+        ThresholdRule,
+        find_regions,
+        inhibit,
+        next_region,
+    )
+    from avlogs.perception.saliency import (
+        SaliencyConfig,
+        SaliencyMethod,
+        compute_saliency,
+        spectral_residual,
+    )
+    from avlogs.perception.segmentation import (
+        ComponentRule,
+        Segmentation,
+        SegmentationConfig,
+        SegmentationMethod,
+        iou,
+        segment,
+    )
 
 __all__ = [
     "PERCEPTION_VERSION",
@@ -72,3 +77,5 @@ __all__ = [
     "segment",
     "spectral_residual",
 ]
+
+__getattr__, __dir__ = attach(__name__, __file__)

@@ -11,37 +11,43 @@ flight replayable.
 
 from __future__ import annotations
 
-from avlogs.replay.binning import bin_flight, estimate_grid
-from avlogs.replay.controllers import (
-    ActiveConfig,
-    ActiveController,
-    Controller,
-    Move,
-    Observation,
-    OracleController,
-    PassiveController,
-    RandomController,
-)
-from avlogs.replay.engine import Episode, EpisodeConfig, Step, run_episode
-from avlogs.replay.episodes import save_episode
-from avlogs.replay.index import ViewIndex, build_view_index, load_or_build_view_index
-from avlogs.replay.model import perceiver_from_run
-from avlogs.replay.results import load_results, save_results
-from avlogs.replay.run import (
-    MODES,
-    RESULT_COLUMNS,
-    GridReplay,
-    ReplayConfig,
-    prepare_caches,
-    replay,
-)
-from avlogs.replay.views import (
-    CachedViews,
-    LiveViews,
-    PerceptionTable,
-    ViewPerceiver,
-    ViewPerception,
-)
+from typing import TYPE_CHECKING
+
+from avlogs._lazy import attach
+
+if TYPE_CHECKING:
+    from avlogs.replay.binning import bin_flight, estimate_grid
+    from avlogs.replay.controllers import (
+        ActiveConfig,
+        ActiveController,
+        Controller,
+        Move,
+        Observation,
+        OracleController,
+        PassiveController,
+        RandomController,
+        Stop,
+    )
+    from avlogs.replay.engine import Episode, EpisodeConfig, Step, run_episode
+    from avlogs.replay.episodes import save_episode
+    from avlogs.replay.index import ViewIndex, build_view_index, load_or_build_view_index
+    from avlogs.replay.model import perceiver_from_run
+    from avlogs.replay.results import load_results, save_results
+    from avlogs.replay.run import (
+        MODES,
+        RESULT_COLUMNS,
+        GridReplay,
+        ReplayConfig,
+        prepare_caches,
+        replay,
+    )
+    from avlogs.replay.views import (
+        CachedViews,
+        LiveViews,
+        PerceptionTable,
+        ViewPerceiver,
+        ViewPerception,
+    )
 
 __all__ = [
     "MODES",
@@ -62,6 +68,7 @@ __all__ = [
     "RandomController",
     "ReplayConfig",
     "Step",
+    "Stop",
     "ViewIndex",
     "ViewPerceiver",
     "ViewPerception",
@@ -77,3 +84,5 @@ __all__ = [
     "save_episode",
     "save_results",
 ]
+
+__getattr__, __dir__ = attach(__name__, __file__)

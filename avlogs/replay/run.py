@@ -32,6 +32,7 @@ from avlogs.replay.controllers import (
 )
 from avlogs.replay.engine import Episode, EpisodeConfig, run_episode
 from avlogs.replay.index import Cell, ViewIndex, load_or_build_view_index
+from avlogs.replay.modes import MODES, Mode
 from avlogs.replay.views import (
     CachedViews,
     LiveViews,
@@ -56,8 +57,6 @@ __all__ = [
     "start_cells",
 ]
 
-Mode = Literal["passive", "active", "random", "oracle"]
-MODES: Final = ("passive", "active", "random", "oracle")
 
 #: Columns of the results table, one row per episode.
 RESULT_COLUMNS: Final = (

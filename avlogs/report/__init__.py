@@ -8,13 +8,18 @@ curves, the threshold sweep, the distribution of moves and an example episode st
 
 from __future__ import annotations
 
-from avlogs.report.build import PAPER_ACCURACY, build_report, verdict
-from avlogs.report.figures import (
-    plot_confusion_panels,
-    plot_episode_strip,
-    plot_moves,
-    plot_sweep,
-)
+from typing import TYPE_CHECKING
+
+from avlogs._lazy import attach
+
+if TYPE_CHECKING:
+    from avlogs.report.build import PAPER_ACCURACY, build_report, verdict
+    from avlogs.report.figures import (
+        plot_confusion_panels,
+        plot_episode_strip,
+        plot_moves,
+        plot_sweep,
+    )
 
 __all__ = [
     "PAPER_ACCURACY",
@@ -25,3 +30,5 @@ __all__ = [
     "plot_sweep",
     "verdict",
 ]
+
+__getattr__, __dir__ = attach(__name__, __file__)

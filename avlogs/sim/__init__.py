@@ -14,32 +14,48 @@ Importing the renderer picks a headless OpenGL backend (EGL, else OSMesa) unless
 
 from __future__ import annotations
 
-from avlogs.io.manifest import (
-    Manifest,
-    ManifestEntry,
-    Problem,
-    file_sha256,
-    load_manifest,
-    manifest_root,
-    save_manifest,
-    verify_manifest,
-)
-from avlogs.sim.camera import look_at_rotation, mjcf_camera_attrs, pose_from_rotation, project_point
-from avlogs.sim.dataset import GenerationReport, generate_dataset
-from avlogs.sim.flight_config import (
-    GENERATOR,
-    SIM_VERSION,
-    CaptureConfig,
-    FlightSpec,
-    FreeFlightConfig,
-    GridScanConfig,
-)
-from avlogs.sim.flights import build_grid_spec, generate_flight
-from avlogs.sim.objects import ObjectInstance, build_instance
-from avlogs.sim.presets import PRESETS, PresetConfig, build_preset, entry_from_spec, spec_from_entry
-from avlogs.sim.render import SceneRenderer
-from avlogs.sim.scene import Scene, SceneConfig, build_scene
-from avlogs.sim.sheet import cell_of_pose, make_grid_sheet
+from typing import TYPE_CHECKING
+
+from avlogs._lazy import attach
+
+if TYPE_CHECKING:
+    from avlogs.io.manifest import (
+        Manifest,
+        ManifestEntry,
+        Problem,
+        file_sha256,
+        load_manifest,
+        manifest_root,
+        save_manifest,
+        verify_manifest,
+    )
+    from avlogs.sim.camera import (
+        look_at_rotation,
+        mjcf_camera_attrs,
+        pose_from_rotation,
+        project_point,
+    )
+    from avlogs.sim.dataset import GenerationReport, generate_dataset
+    from avlogs.sim.flight_config import (
+        GENERATOR,
+        SIM_VERSION,
+        CaptureConfig,
+        FlightSpec,
+        FreeFlightConfig,
+        GridScanConfig,
+    )
+    from avlogs.sim.flights import build_grid_spec, generate_flight
+    from avlogs.sim.objects import ObjectInstance, build_instance
+    from avlogs.sim.presets import (
+        PRESETS,
+        PresetConfig,
+        build_preset,
+        entry_from_spec,
+        spec_from_entry,
+    )
+    from avlogs.sim.render import SceneRenderer
+    from avlogs.sim.scene import Scene, SceneConfig, build_scene
+    from avlogs.sim.sheet import cell_of_pose, make_grid_sheet
 
 __all__ = [
     "GENERATOR",
@@ -78,3 +94,5 @@ __all__ = [
     "spec_from_entry",
     "verify_manifest",
 ]
+
+__getattr__, __dir__ = attach(__name__, __file__)

@@ -15,13 +15,18 @@ imported lazily, with an install hint when it is missing.
 
 from __future__ import annotations
 
-from avlogs.io.episode import EPISODE_TOPICS
-from avlogs.viz import entities
-from avlogs.viz._rerun import INSTALL_HINT, import_rerun, rerun_cli
-from avlogs.viz.config import ViewConfig
-from avlogs.viz.entities import build_blueprint
-from avlogs.viz.mapping import FlightRecording, log_flight
-from avlogs.viz.sinks import ViewResult, record_flights, viewer_available
+from typing import TYPE_CHECKING
+
+from avlogs._lazy import attach
+
+if TYPE_CHECKING:
+    from avlogs.io.episode import EPISODE_TOPICS
+    from avlogs.viz import entities
+    from avlogs.viz._rerun import INSTALL_HINT, import_rerun, rerun_cli
+    from avlogs.viz.config import ViewConfig
+    from avlogs.viz.entities import build_blueprint
+    from avlogs.viz.mapping import FlightRecording, log_flight
+    from avlogs.viz.sinks import ViewResult, record_flights, viewer_available
 
 __all__ = [
     "EPISODE_TOPICS",
@@ -37,3 +42,5 @@ __all__ = [
     "rerun_cli",
     "viewer_available",
 ]
+
+__getattr__, __dir__ = attach(__name__, __file__)

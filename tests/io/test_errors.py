@@ -11,7 +11,7 @@ from mcap.writer import Writer
 
 from avlogs.cli.main import main
 from avlogs.errors import LogError, LogFormatError, LogTruncatedError, TopicNotFoundError
-from avlogs.io import FlightWriter, open_flight, partial_path, reader
+from avlogs.io import FlightWriter, open_flight, partial_path, poses
 from avlogs.io.codec import msgdef, typestore
 from avlogs.io.schema import (
     MCAP_MAGIC,
@@ -287,6 +287,6 @@ def test_our_own_bugs_are_not_reported_as_damage(make_flight, monkeypatch, bug, 
     def broken(*args, **kwargs):
         raise bug("a bug in avlogs")
 
-    monkeypatch.setattr(reader, "match_pose", broken)
+    monkeypatch.setattr(poses, "match_pose", broken)
     with pytest.raises(bug, match="a bug in avlogs"):
         list(open_flight(wf.path).iter_frames(decode=decode))
