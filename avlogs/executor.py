@@ -11,7 +11,10 @@ pool here; a cluster backend plugs in behind the same :class:`Executor` protocol
   completion order): progress bars and incremental saves hang there.
 - A task that raises cancels the tasks not yet started and the error propagates.
 - Ctrl-C (``KeyboardInterrupt``) cancels the pending tasks, stops the workers and
-  propagates: nothing keeps running behind the caller's back.
+  propagates: nothing keeps running behind the caller's back. Workers ignore Ctrl-C
+  themselves (the terminal sends it to every process of the command); the caller stops
+  them with SIGTERM, which unwinds the running task like an exception — so a
+  half-written output removes itself — and ends the worker without a traceback.
 
 ``workers=1`` runs the tasks in the calling process, one after the other (no pickling,
 the same results).
@@ -19,9 +22,13 @@ the same results).
 
 from __future__ import annotations
 
+import functools
+import os
+import signal
 from collections.abc import Callable, Sequence
 from concurrent.futures import FIRST_EXCEPTION, Future, ProcessPoolExecutor, wait
 from multiprocessing import get_context
+from types import FrameType
 from typing import Any, Protocol, TypeVar
 
 from avlogs.errors import ConfigError
@@ -95,10 +102,12 @@ class LocalExecutor:
         pool = ProcessPoolExecutor(
             min(self._workers, len(items)),
             mp_context=get_context("spawn"),
-            initializer=self._initializer,
+            initializer=functools.partial(_worker_start, self._initializer),
         )
         try:
-            pending: dict[Future[R], int] = {pool.submit(fn, t): i for i, t in enumerate(items)}
+            pending: dict[Future[R], int] = {
+                pool.submit(_run_task, fn, t): i for i, t in enumerate(items)
+            }
             while pending:
                 done, _ = wait(pending, return_when=FIRST_EXCEPTION)
                 for fut in sorted(done, key=pending.__getitem__):
@@ -113,6 +122,30 @@ class LocalExecutor:
         return [results[i] for i in range(len(items))]
 
 
+class _Terminated(SystemExit):
+    """Raised in a worker by SIGTERM: unwinds its task, then the worker exits quietly."""
+
+
+def _on_sigterm(signum: int, _frame: FrameType | None) -> None:
+    raise _Terminated(128 + signum)
+
+
+def _worker_start(initializer: Callable[[], None] | None) -> None:
+    """Set up a worker process: Ctrl-C is the caller's to handle, SIGTERM unwinds."""
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    signal.signal(signal.SIGTERM, _on_sigterm)
+    if initializer is not None:
+        initializer()
+
+
+def _run_task(fn: Callable[[T], R], task: T) -> R:
+    """Run one task in a worker; when stopped, leave once the task has unwound."""
+    try:
+        return fn(task)
+    except _Terminated as stop:
+        os._exit(int(stop.code or 143))  # the pool would otherwise wait for its next task
+
+
 def _stop(pool: ProcessPoolExecutor) -> None:
     """Cancel what has not started and end the workers now (an error or Ctrl-C)."""
     # The pool forgets its processes on shutdown: take them first.
@@ -123,6 +156,9 @@ def _stop(pool: ProcessPoolExecutor) -> None:
             proc.terminate()
     for proc in list(procs.values()):
         proc.join(timeout=5)
+        if proc.is_alive():  # a task that ignores SIGTERM (stuck in C code)
+            proc.kill()
+            proc.join(timeout=5)
 
 
 def make_executor(

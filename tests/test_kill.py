@@ -107,3 +107,43 @@ def test_replay_killed_then_rerun(tmp_path: Path):
     assert subprocess.run(cmd, stdout=subprocess.DEVNULL, check=False).returncode == 0
     table = pd.read_parquet(out / "results.parquet")
     assert len(table) == 400 * 7
+
+
+def _interrupt_when(proc: subprocess.Popen[str], ready, timeout_s: float = 120) -> bool:
+    """Ctrl-C as a terminal sends it (SIGINT to the whole process group) once ``ready()``."""
+    t0 = time.time()
+    while time.time() - t0 < timeout_s:
+        if proc.poll() is not None:
+            return False
+        if ready():
+            os.killpg(proc.pid, signal.SIGINT)
+            return True
+        time.sleep(0.01)
+    raise AssertionError("the process neither finished nor reached the interrupt point")
+
+
+def test_ctrl_c_during_parallel_simulate_is_one_line_and_leaves_nothing(tmp_path: Path):
+    """Ctrl-C while the workers start their renderers and while they write flights: one
+    ``error:`` line, exit 130, no traceback from any process, no ``.partial`` left."""
+    points = {
+        "workers starting": lambda out: out.exists(),
+        "writing flights": lambda out: any(out.rglob("*.partial")),
+    }
+    for name, ready in points.items():
+        out = tmp_path / name.replace(" ", "-")
+        cmd = [*AVLOGS, "simulate", "--preset", "tiny", "--seed", "5", "--out", str(out)]
+        proc = subprocess.Popen(
+            [*cmd, "--workers", "2", "--quiet"],
+            stdout=subprocess.DEVNULL,
+            stderr=subprocess.PIPE,
+            text=True,
+            start_new_session=True,  # its own process group, as a shell job has
+        )
+        interrupted = _interrupt_when(proc, lambda out=out, ready=ready: ready(out))
+        _, err = proc.communicate(timeout=60)
+        assert interrupted, f"{name}: simulate finished before the interrupt"
+        assert proc.returncode == 130, (name, proc.returncode, err)
+        lines = [line for line in err.splitlines() if line.strip()]
+        assert lines == ["error: interrupted; rerun the same command to resume."], (name, err)
+        assert not list(out.rglob("*.partial")), name
+        _complete_flights(out)

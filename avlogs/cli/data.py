@@ -3,12 +3,14 @@
 from __future__ import annotations
 
 import argparse
+import json
 import sys
 from pathlib import Path
 from typing import Any
 
-from avlogs.cli._common import add_verb
+from avlogs.cli._common import add_action, add_verb, in_path, integer, out_file
 from avlogs.errors import ConfigError
+from avlogs.io.manifest import embedded_manifest
 
 
 def add_parser(sub: Any) -> None:
@@ -21,27 +23,28 @@ def add_parser(sub: Any) -> None:
         " manifest; `sheet` draws a contact sheet PNG of a grid-scan flight.",
     )
     actions = p.add_subparsers(dest="action", metavar="ACTION", parser_class=type(p))
-    v = actions.add_parser(
-        "verify",
-        help="check a dataset against its manifest",
-        formatter_class=argparse.ArgumentDefaultsHelpFormatter,
-    )
-    v.add_argument("--manifest", default="data/manifest.yaml", help="manifest YAML")
+    v = add_action(actions, "verify", "check a dataset against its manifest")
+    v.add_argument("--manifest", default=str(embedded_manifest()), help="manifest YAML")
     v.add_argument(
         "--root",
         default=None,
         help="data root (default: the manifest's `root`, relative to its folder)",
     )
     v.add_argument("--json", action="store_true", help="print problems as JSON")
-    s = actions.add_parser(
-        "sheet",
-        help="contact sheet PNG of a grid-scan flight",
-        formatter_class=argparse.ArgumentDefaultsHelpFormatter,
+    s = add_action(actions, "sheet", "contact sheet PNG of a grid-scan flight")
+    s.add_argument("flight", type=in_path, metavar="FLIGHT", help="grid-scan flight (.mcap)")
+    s.add_argument(
+        "--out",
+        type=out_file,
+        default=None,
+        metavar="FILE.png",
+        help="PNG file to write (default: FLIGHT's name with .sheet.png, in this folder)",
     )
-    s.add_argument("flight", help="grid-scan .mcap")
-    s.add_argument("--out", default="docs/grid_sheet.png", help="PNG to write")
-    s.add_argument("--columns", type=int, default=12, help="most cells across")
-    s.add_argument("--tile-width", type=int, default=150, help="tile width (px)")
+    s.add_argument("--columns", type=integer(1, 200), default=12, help="most cells across")
+    s.add_argument(
+        "--tile-width", type=integer(16, 1024), default=150, help="tile width (16-1024 px)"
+    )
+    s.add_argument("--json", action="store_true", help="print what was written as JSON")
 
 
 def run(args: argparse.Namespace) -> int:
@@ -51,25 +54,22 @@ def run(args: argparse.Namespace) -> int:
     if args.action == "sheet":
         from avlogs.sim import make_grid_sheet
 
-        if args.columns < 1 or args.tile_width < 16:
-            raise ConfigError("--columns must be >= 1 and --tile-width >= 16.")
+        target = args.out or Path(Path(args.flight).stem + ".sheet.png")
         out = make_grid_sheet(
-            args.flight, args.out, columns=args.columns, tile_width_px=args.tile_width
+            args.flight, target, columns=args.columns, tile_width_px=args.tile_width
         )
-        print(f"wrote {out}")
+        print(json.dumps({"out": str(out)}) if args.json else f"wrote {out}")
         return 0
     raise ConfigError("`avlogs data` needs an action: verify or sheet (see --help).")
 
 
 def _verify(args: argparse.Namespace) -> int:
-    import json
-
     from avlogs.io.manifest import load_manifest, manifest_root, verify_manifest
 
     mpath = Path(args.manifest)
     manifest = load_manifest(mpath)
     root = manifest_root(mpath, manifest, args.root)
-    problems = verify_manifest(manifest, root)
+    problems = verify_manifest(manifest, root, mpath)
     if args.json:
         print(
             json.dumps(

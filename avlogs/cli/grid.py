@@ -12,11 +12,7 @@ import argparse
 import json
 from typing import Any
 
-from avlogs.cli._common import add_verb
-from avlogs.errors import ConfigError
-from avlogs.io import open_flight
-from avlogs.replay.binning import bin_flight, estimate_grid
-from avlogs.replay.index import build_view_index
+from avlogs.cli._common import add_verb, in_path, integer, number, out_file
 
 #: The verb's line in ``avlogs --help``.
 SUMMARY = "bin a (real) free flight's poses onto a lattice: a replayable grid scan"
@@ -25,29 +21,52 @@ SUMMARY = "bin a (real) free flight's poses onto a lattice: a replayable grid sc
 def add_parser(sub: Any) -> None:
     """Register the ``grid`` verb."""
     p = add_verb(sub, "grid", SUMMARY, __doc__ or "")
-    p.add_argument("flight", metavar="FLIGHT", help="an imported or simulated flight")
-    p.add_argument("--out", required=True, help="the grid-scan flight to write")
     p.add_argument(
-        "--standoff-m", type=float, required=True, help="distance from the camera to the object"
+        "flight", type=in_path, metavar="FLIGHT", help="an imported or simulated flight (.mcap)"
     )
-    p.add_argument("--step-px", type=float, default=10.0, help="one paper step in pixels")
-    p.add_argument("--step-multiple", type=int, default=2, help="paper steps per lattice cell")
-    p.add_argument("--origin", default=None, help="centre cell position 'x,y,z' in metres")
-    p.add_argument("--tolerance", type=float, default=0.5, help="snap tolerance (spacings)")
+    p.add_argument(
+        "--out", type=out_file, required=True, metavar="FILE", help="grid-scan flight to write"
+    )
+    p.add_argument(
+        "--standoff-m",
+        type=number(0, 100, low_open=True),
+        required=True,
+        metavar="M",
+        help="distance from the camera to the object (metres, > 0)",
+    )
+    p.add_argument(
+        "--step-px", type=number(0, 10_000, low_open=True), default=10.0, help="one step (px)"
+    )
+    p.add_argument(
+        "--step-multiple", type=integer(1, 100), default=2, help="paper steps per lattice cell"
+    )
+    p.add_argument(
+        "--origin", type=_origin, default=None, metavar="X,Y,Z", help="centre cell (metres)"
+    )
+    p.add_argument(
+        "--tolerance",
+        type=number(0, 0.5, low_open=True),
+        default=0.5,
+        help="snap tolerance, in spacings (0-0.5]",
+    )
     p.add_argument("--json", action="store_true", help="print the result as JSON")
+
+
+def _origin(text: str) -> tuple[float, float, float]:
+    parts = text.split(",")
+    if len(parts) != 3:
+        raise argparse.ArgumentTypeError(f"expected three numbers 'x,y,z', got {text!r}")
+    x, y, z = (number()(v) for v in parts)
+    return (x, y, z)
 
 
 def run(args: argparse.Namespace) -> int:
     """Fit, write, index, report."""
-    origin = None
-    if args.origin is not None:
-        try:
-            x, y, z = (float(v) for v in args.origin.split(","))
-        except ValueError as err:
-            raise ConfigError(
-                f"--origin must be three numbers 'x,y,z' in metres, got {args.origin!r}."
-            ) from err
-        origin = (x, y, z)
+    from avlogs.errors import ConfigError
+    from avlogs.io import open_flight
+    from avlogs.replay.binning import bin_flight, estimate_grid
+    from avlogs.replay.index import build_view_index
+
     flight = open_flight(args.flight)
     if flight.camera is None:
         raise ConfigError(f"{args.flight} has no camera model; import it with `avlogs import`.")
@@ -57,7 +76,7 @@ def run(args: argparse.Namespace) -> int:
         args.standoff_m,
         step_px=args.step_px,
         step_multiple=args.step_multiple,
-        origin_m=origin,
+        origin_m=args.origin,
     )
     out = bin_flight(flight, args.out, grid)
     idx = build_view_index(open_flight(out), tolerance=args.tolerance)

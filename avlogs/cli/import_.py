@@ -10,10 +10,13 @@ from __future__ import annotations
 
 import argparse
 import json
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
-from avlogs.cli._common import add_verb, flags
-from avlogs.io.bags import DEFAULT_TOPICS, ImportConfig, ImportReport, import_log
+from avlogs.cli._common import add_verb, flags, in_path, integer, name, out_file
+from avlogs.io.schema import BEBOP_TOPICS as DEFAULT_TOPICS
+
+if TYPE_CHECKING:
+    from avlogs.io.bags import ImportReport
 
 #: The verb's line in ``avlogs --help``.
 SUMMARY = "convert a ROS 1 bag, ROS 2 bag folder or MCAP log into a flight log"
@@ -22,10 +25,14 @@ SUMMARY = "convert a ROS 1 bag, ROS 2 bag folder or MCAP log into a flight log"
 def add_parser(sub: Any) -> None:
     """Register the ``import`` verb."""
     p = add_verb(sub, "import", SUMMARY, __doc__ or "")
-    p.add_argument("source", metavar="SRC", help="the bag file, bag folder or .mcap")
-    p.add_argument("--out", required=True, help="the flight log to write (.mcap)")
-    p.add_argument("--label", default="unknown", help="object class of the flight")
-    p.add_argument("--id", dest="flight_id", default=None, help="flight id (default: SRC's name)")
+    p.add_argument("source", type=in_path, metavar="SRC", help="bag file, bag folder or .mcap")
+    p.add_argument(
+        "--out", type=out_file, required=True, metavar="FILE", help="flight log to write (.mcap)"
+    )
+    p.add_argument("--label", type=name, default="unknown", help="object class of the flight")
+    p.add_argument(
+        "--id", dest="flight_id", type=name, default=None, help="flight id (default: SRC's name)"
+    )
     p.add_argument(
         "--image-topic",
         default=None,
@@ -35,8 +42,10 @@ def add_parser(sub: Any) -> None:
     p.add_argument("--cmd-topic", default=DEFAULT_TOPICS["cmd"], help="Twist commands")
     p.add_argument("--takeoff-topic", default=DEFAULT_TOPICS["takeoff"], help="Empty")
     p.add_argument("--land-topic", default=DEFAULT_TOPICS["land"], help="Empty")
-    p.add_argument("--camera-info-topic", default=DEFAULT_TOPICS["camera_info"])
-    p.add_argument("--jpeg-quality", type=int, default=95, help="for raw images")
+    p.add_argument("--camera-info-topic", default=DEFAULT_TOPICS["camera_info"], help="CameraInfo")
+    p.add_argument(
+        "--jpeg-quality", type=integer(1, 100), default=95, help="for raw images (1-100)"
+    )
     p.add_argument(
         "--pose-is-camera",
         action="store_true",
@@ -57,6 +66,8 @@ def _text(r: ImportReport) -> str:
 
 def run(args: argparse.Namespace) -> int:
     """Import and print the summary."""
+    from avlogs.io.bags import ImportConfig, import_log
+
     topics = "image_topic pose_topic cmd_topic takeoff_topic land_topic camera_info_topic"
     config = ImportConfig(**flags(args, f"label flight_id {topics} jpeg_quality pose_is_camera"))
     report = import_log(args.source, args.out, config)

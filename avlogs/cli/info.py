@@ -6,11 +6,8 @@ import argparse
 import json
 from typing import Any
 
-from avlogs.cli._common import add_verb
+from avlogs.cli._common import add_verb, in_path, number
 from avlogs.io import schema as s
-from avlogs.io.describe import describe_flight
-from avlogs.io.poses import DEFAULT_POSE_TOLERANCE_NS
-from avlogs.io.reader import open_flight
 
 
 def add_parser(sub: Any) -> None:
@@ -22,15 +19,16 @@ def add_parser(sub: Any) -> None:
         "Describe flight logs: id, label, kind, source, duration, frame count"
         " and rate, pose coverage, topics with counts and types, grid spec.",
     )
-    p.add_argument("paths", nargs="+", metavar="PATH", help="flight logs (.mcap)")
+    p.add_argument("paths", nargs="+", type=in_path, metavar="PATH", help="flight logs (.mcap)")
     p.add_argument("--json", action="store_true", help="print one JSON object per flight")
     p.add_argument("--image-topic", default=s.TOPIC_IMAGE, help="camera frame topic")
     p.add_argument("--pose-topic", default=s.TOPIC_POSE, help="camera pose topic")
     p.add_argument(
         "--pose-tolerance-ms",
-        type=float,
-        default=DEFAULT_POSE_TOLERANCE_NS / 1e6,
-        help="a frame counts as covered when a pose lies within this time",
+        type=number(0, 60_000),
+        default=s.DEFAULT_POSE_TOLERANCE_NS / 1e6,
+        metavar="MS",
+        help="a frame counts as covered when a pose lies within this time (0-60000 ms)",
     )
 
 
@@ -86,6 +84,9 @@ def _fmt_text(rec: dict[str, Any]) -> str:
 
 def run(args: argparse.Namespace) -> int:
     """Describe each path; stop at the first bad one (its error names it)."""
+    from avlogs.io.describe import describe_flight
+    from avlogs.io.reader import open_flight
+
     tol_ns = int(args.pose_tolerance_ms * 1e6)
     for path in args.paths:
         rec = describe_flight(open_flight(path), args.image_topic, args.pose_topic, tol_ns)

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 import importlib
+import os
 import sys
 from collections.abc import Sequence
 from types import ModuleType
@@ -71,23 +72,55 @@ def run_verb(argv: Sequence[str]) -> None:
         raise AvlogsError(f"`avlogs {' '.join(argv)}` exited with status {status}.")
 
 
+def _one_line(text: str) -> str:
+    """An error message as one line (a library's multi-line text, e.g. YAML's, joined)."""
+    return " ".join(part.strip() for part in text.splitlines() if part.strip())
+
+
+def _os_error(err: OSError) -> str:
+    where = f" {err.filename}" if err.filename else ""
+    what = err.strerror or str(err)
+    return f"cannot use{where}: {what}; check the path and its permissions, or choose another."
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     """Run ``avlogs`` with ``argv``; return the exit status."""
     parser = build_parser()
-    args = parser.parse_args(list(argv) if argv is not None else None)
+    try:
+        args = parser.parse_args(list(argv) if argv is not None else None)
+    except SystemExit as done:  # --help, --version, or a usage error already printed
+        return done.code if isinstance(done.code, int) else EXIT_ERROR
     if args.verb is None:
-        parser.print_help()
-        return 0
+        parser.print_help(sys.stderr)
+        return EXIT_ERROR
     try:
         return int(_verb_module(args.verb).run(args))
     except AvlogsError as err:
-        print(f"error: {err}", file=sys.stderr)
+        print(f"error: {_one_line(str(err))}", file=sys.stderr)
+        return EXIT_ERROR
+    except BrokenPipeError:
+        raise  # the reader went away (`| head`): entry() exits quietly
+    except OSError as err:  # the system refused a read or write the checks did not foresee
+        print(f"error: {_one_line(_os_error(err))}", file=sys.stderr)
         return EXIT_ERROR
     except KeyboardInterrupt:
-        print("error: interrupted; rerun the same command to resume.", file=sys.stderr)
+        # Objects torn down half-built (a renderer interrupted while it starts) must not
+        # print "Exception ignored" tracebacks after the one line.
+        sys.unraisablehook = lambda _unraisable: None
+        # Start a new line: a progress bar may have left the cursor mid-line.
+        print("\nerror: interrupted; rerun the same command to resume.", file=sys.stderr)
         return 130
 
 
 def entry() -> None:
     """Console-script entry point."""
-    sys.exit(main())
+    try:
+        status = main()
+        sys.stdout.flush()
+    except BrokenPipeError:
+        # Python's advice for `| head`: point stdout at devnull so the flush at exit
+        # does not fail again, and exit quietly.
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+        status = 141  # what a shell reports for a command ended by SIGPIPE
+    sys.exit(status)

@@ -12,10 +12,13 @@ resumes where it stopped (training itself resumes from its last complete epoch).
 from __future__ import annotations
 
 import argparse
+import contextlib
+import json
+import sys
 from pathlib import Path
 from typing import Any
 
-from avlogs.cli._common import add_verb
+from avlogs.cli._common import add_verb, in_path, integer, out_dir, seed
 from avlogs.cli.stages import (
     DEMO_MANIFEST,
     PIPELINE_PRESETS,
@@ -34,18 +37,33 @@ def add_parser(sub: Any) -> None:
         "simulate → train → evaluate → replay → report, resumable",
         __doc__,
     )
-    p.add_argument("--preset", choices=sorted(PIPELINE_PRESETS), default="demo")
-    p.add_argument("--out", default=None, help="output folder (default: runs/PRESET)")
+    p.add_argument(
+        "--preset",
+        choices=sorted(PIPELINE_PRESETS),
+        default="demo",
+        help="dataset size, training and replay settings (tiny: a minute; demo: the README's)",
+    )
+    p.add_argument(
+        "--out",
+        type=out_dir,
+        default=None,
+        metavar="DIR",
+        help="output folder (default: runs/PRESET)",
+    )
     p.add_argument(
         "--manifest",
+        type=in_path,
         default=None,
-        help="dataset manifest to regenerate (demo default: the committed data/manifest.yaml)",
+        help="dataset manifest YAML to regenerate (demo default: the committed demo manifest)",
     )
-    p.add_argument("--seed", type=int, default=0, help="dataset seed (preset datasets)")
-    p.add_argument("--workers", type=int, default=2, help="processes for simulation/replay")
-    p.add_argument("--threads", type=int, default=1, help="torch threads for training")
+    p.add_argument("--seed", type=seed, default=0, help="dataset seed (preset datasets)")
+    p.add_argument(
+        "--workers", type=integer(1, 256), default=2, help="processes for simulation/replay"
+    )
+    p.add_argument("--threads", type=integer(1, 256), default=1, help="torch threads for training")
     p.add_argument("--no-view", action="store_true", help="skip the rerun recording")
-    p.add_argument("--quiet", action="store_true")
+    p.add_argument("--quiet", action="store_true", help="no progress lines")
+    p.add_argument("--json", action="store_true", help="print where the outputs are as JSON")
 
 
 def _argv(*parts: object) -> list[str]:
@@ -54,6 +72,19 @@ def _argv(*parts: object) -> list[str]:
 
 def run(args: argparse.Namespace) -> int:
     """Run (or resume) every stage; print where the report is."""
+    # With --json, stdout holds the one JSON object: the stages' own lines go to stderr.
+    quiet_stdout = contextlib.redirect_stdout(sys.stderr)
+    with quiet_stdout if args.json else contextlib.nullcontext():
+        out, page, rrd = _stages(args)
+    if args.json:
+        print(json.dumps({"out": str(out), "report": str(page), "recording": str(rrd)}))
+    else:
+        print(f"report: {page} (and report.md); recording: {rrd}")
+    return 0
+
+
+def _stages(args: argparse.Namespace) -> tuple[Path, Path, Path]:
+    """Run (or resume) the stages; return the output folder, report page and recording."""
     preset = PIPELINE_PRESETS[args.preset]
     out = Path(args.out or f"runs/{args.preset}")
     ctx = Stages(out, args.quiet)
@@ -122,5 +153,4 @@ def run(args: argparse.Namespace) -> int:
     if not args.no_view and episodes:
         view = ["view", *map(str, episodes), "--out", str(rrd), *q]
         run_stage(ctx, "view", replay_key, [rrd], lambda: run_verb_in_process(view))
-    print(f"report: {page} (and report.md); recording: {rrd}")
-    return 0
+    return out, page, rrd

@@ -5,10 +5,12 @@ from __future__ import annotations
 import argparse
 import json
 from dataclasses import asdict
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
-from avlogs.cli._common import add_verb
-from avlogs.io.recover import RecoverReport, recover
+from avlogs.cli._common import add_verb, in_path, out_file
+
+if TYPE_CHECKING:
+    from avlogs.io.recover import RecoverReport
 
 
 def add_parser(sub: Any) -> None:
@@ -21,8 +23,12 @@ def add_parser(sub: Any) -> None:
         " or damaged MCAP file (e.g. a flight.mcap.partial left by a crash) and rewrite a"
         " valid, indexed file. Reports messages kept per topic and where the damage starts.",
     )
-    p.add_argument("source", metavar="BROKEN", help="the damaged .mcap (or .mcap.partial)")
-    p.add_argument("--out", required=True, metavar="FIXED", help="where to write the result")
+    p.add_argument(
+        "source", type=in_path, metavar="BROKEN", help="the damaged .mcap (or .mcap.partial)"
+    )
+    p.add_argument(
+        "--out", type=out_file, required=True, metavar="FIXED", help="file to write (.mcap)"
+    )
     p.add_argument("--no-crc", action="store_true", help="keep chunks whose CRC fails")
     p.add_argument("--json", action="store_true", help="print the report as JSON")
 
@@ -48,6 +54,8 @@ def _text(r: RecoverReport) -> str:
 
 def run(args: argparse.Namespace) -> int:
     """Recover and print the report."""
+    from avlogs.io.recover import recover
+
     report = recover(args.source, args.out, validate_crcs=not args.no_crc)
     if args.json:
         d = asdict(report)

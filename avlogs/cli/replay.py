@@ -13,9 +13,20 @@ import argparse
 import sys
 from typing import Any, cast
 
-from avlogs.cli._common import add_verb, flags
-from avlogs.errors import ConfigError
-from avlogs.replay.run import MODES
+from avlogs.cli._common import (
+    add_verb,
+    choice_list,
+    flags,
+    in_dir,
+    in_path,
+    integer,
+    number,
+    number_list,
+    out_dir,
+    seed,
+)
+from avlogs.io.jsonutil import dumps_strict
+from avlogs.replay.modes import MODES
 
 
 def add_parser(sub: Any) -> None:
@@ -24,60 +35,130 @@ def add_parser(sub: Any) -> None:
         sub,
         "replay",
         "replay controllers (passive, active, random, oracle) over logged grid scans",
-        __doc__,
+        __doc__ or "",
     )
-    p.add_argument("--run", required=True, help="a run folder made by `avlogs train`")
+    p.add_argument("--run", type=in_dir, required=True, help="a run folder made by `avlogs train`")
     p.add_argument("--checkpoint", default="best", help="best, last or a checkpoint path")
-    p.add_argument("--manifest", default=None, help="manifest (default: the run's)")
-    p.add_argument("--root", default=None, help="data root (default: the manifest's)")
-    p.add_argument("--split", default="test", help="replay the grid scans of this split")
-    p.add_argument("--flights", nargs="*", default=None, help="grid-scan files instead")
-    p.add_argument("--out", required=True, help="results folder")
-    p.add_argument("--mode", default="passive,active", help=f"comma list of {list(MODES)}")
-    p.add_argument("--threshold", default="0.9", help="decision threshold(s), comma list")
+    p.add_argument("--manifest", type=in_path, default=None, help="manifest (default: the run's)")
+    p.add_argument("--root", type=in_dir, default=None, help="data root (default: the manifest's)")
     p.add_argument(
-        "--sweep", default="", help="extra thresholds for the active mode only (comma list)"
+        "--split", choices=["test", "val", "train"], default="test", help="grid scans of this split"
     )
-    p.add_argument("--episodes-per-grid", type=int, default=100)
-    p.add_argument("--seed", type=int, default=0)
-    p.add_argument("--budget", type=int, default=10, help="largest number of moves")
-    p.add_argument("--step-px", type=float, default=10.0, help="one step in image pixels")
-    p.add_argument("--off-grid", default="clamp", choices=["clamp", "stay", "nearest", "terminate"])
-    p.add_argument("--fusion", default="none", choices=["none", "mean", "product"])
-    p.add_argument("--axes", default="xy", choices=["xy", "x"])
-    p.add_argument("--max-steps-per-move", type=int, default=10)
+    p.add_argument(
+        "--flights", nargs="*", type=in_path, default=None, help="grid-scan files instead"
+    )
+    p.add_argument("--out", type=out_dir, required=True, metavar="DIR", help="results folder")
+    p.add_argument(
+        "--mode",
+        type=choice_list(MODES),
+        default="passive,active",
+        help=f"controllers, a comma list of distinct modes from {', '.join(MODES)}",
+    )
+    p.add_argument(
+        "--threshold",
+        type=number_list(0, 1, low_open=True),
+        default="0.9",
+        help="decision threshold(s) in (0, 1], a comma list",
+    )
+    p.add_argument(
+        "--sweep",
+        type=number_list(0, 1, low_open=True, empty=True),
+        default="",
+        help="extra thresholds in (0, 1] for the active mode only (comma list)",
+    )
+    p.add_argument(
+        "--episodes-per-grid",
+        type=integer(1, 100_000),
+        default=100,
+        help="episodes started on each grid (random start cells)",
+    )
+    p.add_argument("--seed", type=seed, default=0, help="seed of the start cells and controllers")
+    p.add_argument("--budget", type=integer(0, 1000), default=10, help="largest number of moves")
+    p.add_argument(
+        "--step-px",
+        type=number(0, 10_000, low_open=True),
+        default=10.0,
+        help="one step in image pixels",
+    )
+    p.add_argument(
+        "--off-grid",
+        default="clamp",
+        choices=["clamp", "stay", "nearest", "terminate"],
+        help="what a move that leaves the grid does",
+    )
+    p.add_argument(
+        "--fusion",
+        default="none",
+        choices=["none", "mean", "product"],
+        help="how the views of an episode are combined before the threshold",
+    )
+    p.add_argument(
+        "--axes", default="xy", choices=["xy", "x"], help="the active controller's move axes"
+    )
+    p.add_argument(
+        "--max-steps-per-move",
+        type=integer(1, 1000),
+        default=10,
+        help="longest single move of the active and random controllers, in steps",
+    )
     p.add_argument("--no-ior", action="store_true", help="no inhibition of return")
     p.add_argument(
         "--first-frame-only",
         action="store_true",
         help="decide at the start cell on its first frame, not on all its frames fused",
     )
-    p.add_argument("--start-max-px", type=float, default=None, help="start cells near centre")
-    p.add_argument("--tolerance", type=float, default=0.3, help="view snap (spacings)")
+    p.add_argument(
+        "--start-max-px",
+        type=number(0, 1e6),
+        default=None,
+        metavar="PX",
+        help="start only on cells within this distance of the grid centre (default: anywhere)",
+    )
+    p.add_argument(
+        "--tolerance",
+        type=number(0, 0.5, low_open=True),
+        default=0.3,
+        help="view snap, in spacings (0-0.5]",
+    )
     p.add_argument("--no-cache", action="store_true", help="perceive every step (slow)")
-    p.add_argument("--cache-dir", default=None, help="perception cache (default: --out/cache)")
-    p.add_argument("--workers", type=int, default=1)
-    p.add_argument("--threads", type=int, default=1, help="torch threads per process")
-    p.add_argument("--save-episodes", type=int, default=0, metavar="K")
-    engines = ["replay", "closed-loop"]
-    help_engine = "answer moves with the logged views, or fly them in the simulator"
-    p.add_argument("--only-first", type=int, default=None, metavar="N", help="of each grid")
-    p.add_argument("--engine", choices=engines, default="replay", help=help_engine)
+    p.add_argument(
+        "--cache-dir",
+        type=out_dir,
+        default=None,
+        metavar="DIR",
+        help="perception cache folder (default: --out/cache)",
+    )
+    p.add_argument("--workers", type=integer(1, 256), default=1, help="replay processes")
+    p.add_argument("--threads", type=integer(1, 256), default=1, help="torch threads per process")
+    p.add_argument(
+        "--save-episodes",
+        type=integer(0, 1000),
+        default=0,
+        metavar="K",
+        help="write K episodes per mode as flight logs under --out/episodes",
+    )
+    p.add_argument(
+        "--only-first",
+        type=integer(1, 100_000),
+        default=None,
+        metavar="N",
+        help="run only the first N episodes of each grid (default: all)",
+    )
+    p.add_argument(
+        "--engine",
+        choices=["replay", "closed-loop"],
+        default="replay",
+        help="answer moves with the logged views, or fly them in the simulator",
+    )
     p.add_argument(
         "--motion-noise-px",
-        type=float,
+        type=number(0, 10_000),
         default=0.0,
         metavar="SIGMA",
         help="closed loop: actuation noise per axis and move (image px)",
     )
-    p.add_argument("--quiet", action="store_true")
-
-
-def _floats(text: str, flag: str) -> tuple[float, ...]:
-    try:
-        return tuple(float(v) for v in text.split(",") if v.strip())
-    except ValueError as err:
-        raise ConfigError(f"{flag} must be numbers separated by commas, got {text!r}.") from err
+    p.add_argument("--quiet", action="store_true", help="no progress lines")
+    p.add_argument("--json", action="store_true", help="print the summary as JSON")
 
 
 def run(args: argparse.Namespace) -> int:
@@ -87,10 +168,10 @@ def run(args: argparse.Namespace) -> int:
     from avlogs.replay.experiment import Experiment, run_experiment
     from avlogs.replay.run import ReplayConfig
 
-    thresholds = _floats(args.threshold, "--threshold")
+    thresholds = args.threshold
     base = ReplayConfig(
         episode=EpisodeConfig(
-            threshold=thresholds[0] if thresholds else 0.9,
+            threshold=thresholds[0],
             budget=args.budget,
             step_px=args.step_px,
             off_grid=args.off_grid,
@@ -112,9 +193,9 @@ def run(args: argparse.Namespace) -> int:
         only_first=args.only_first,
     )
     experiment = Experiment(
-        modes=cast(Any, tuple(m.strip() for m in args.mode.split(",") if m.strip())),
+        modes=cast(Any, args.mode),
         thresholds=thresholds,
-        sweep=_floats(args.sweep, "--sweep"),
+        sweep=args.sweep,
         base=base,
         save_episodes=args.save_episodes,
     )
@@ -131,6 +212,10 @@ def run(args: argparse.Namespace) -> int:
         decided=("decided", "mean"),
         moves=("moves", "mean"),
     )
+    if args.json:
+        rows = summary.reset_index().to_dict(orient="records")
+        print(dumps_strict({"results": str(result.out / "results.parquet"), "summary": rows}))
+        return 0
     print(summary.to_string(float_format=lambda v: f"{v:.3f}"))
     print(f"results in {result.out / 'results.parquet'}")
     return 0

@@ -3,11 +3,12 @@
 from __future__ import annotations
 
 import argparse
+import json
 from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
-from avlogs.cli._common import add_verb
+from avlogs.cli._common import add_verb, in_path, integer, name, out_dir, seed
 from avlogs.errors import ConfigError
 
 
@@ -28,18 +29,28 @@ def add_parser(sub: Any) -> None:
         default=None,
         help="dataset preset (default tiny when no --manifest)",
     )
-    src.add_argument("--manifest", default=None, help="manifest YAML to regenerate")
-    p.add_argument("--seed", type=int, default=0, help="dataset seed (with --preset)")
+    src.add_argument(
+        "--manifest", type=in_path, default=None, help="manifest YAML file to regenerate"
+    )
+    p.add_argument("--seed", type=seed, default=0, help="dataset seed (with --preset)")
     p.add_argument(
         "--out",
+        type=out_dir,
         default=None,
+        metavar="DIR",
         help="output folder (default: runs/sim-PRESET, or the manifest's data root)",
     )
-    p.add_argument("--workers", type=int, default=1, help="rendering processes")
+    p.add_argument("--workers", type=integer(1, 256), default=1, help="rendering processes")
     p.add_argument(
-        "--only", nargs="*", default=None, metavar="ID", help="generate only these flight ids"
+        "--only",
+        nargs="*",
+        type=name,
+        default=None,
+        metavar="ID",
+        help="generate only these flight ids",
     )
     p.add_argument("--quiet", action="store_true", help="no progress bar")
+    p.add_argument("--json", action="store_true", help="print the summary as JSON")
 
 
 def run(args: argparse.Namespace) -> int:
@@ -75,12 +86,17 @@ def run(args: argparse.Namespace) -> int:
                     for e in manifest.entries
                 ),
             )
+    if args.only:  # checked before the first write
+        ids = [e.flight_id for e in manifest.entries]
+        unknown = sorted(set(args.only) - set(ids))
+        if unknown:
+            raise ConfigError(
+                f"--only ids {unknown} are not in the manifest, whose {len(ids)} flights are"
+                f" named like {ids[0]!r}; pass ids from it."
+            )
+    if out_manifest is not None:
         save_manifest(manifest, out_manifest)
     if args.only:
-        ids = {e.flight_id for e in manifest.entries}
-        unknown = sorted(set(args.only) - ids)
-        if unknown:
-            raise ConfigError(f"--only ids {unknown} are not in the manifest.")
         sub = replace(
             manifest, entries=tuple(e for e in manifest.entries if e.flight_id in set(args.only))
         )
@@ -106,6 +122,20 @@ def run(args: argparse.Namespace) -> int:
             strict_sha=strict,
         )
     frames = sum(e.frames for e in report.manifest.entries if e.flight_id in report.generated)
+    if args.json:
+        print(
+            json.dumps(
+                {
+                    "generated": list(report.generated),
+                    "skipped": list(report.skipped),
+                    "frames": frames,
+                    "seconds": report.seconds,
+                    "root": str(root),
+                    "manifest": None if out_manifest is None else str(out_manifest),
+                }
+            )
+        )
+        return 0
     print(
         f"simulated {len(report.generated)} flights ({frames} frames) in {report.seconds:.1f} s,"
         f" skipped {len(report.skipped)} already present; data root {root}"

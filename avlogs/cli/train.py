@@ -17,11 +17,21 @@ frames.
 from __future__ import annotations
 
 import argparse
-import json
 from pathlib import Path
 from typing import Any
 
-from avlogs.cli._common import add_verb, flags
+from avlogs.cli._common import (
+    add_verb,
+    flags,
+    in_dir,
+    in_path,
+    integer,
+    name_list,
+    number,
+    out_dir,
+    seed,
+)
+from avlogs.io.jsonutil import dumps_strict
 from avlogs.models.train_config import TRAIN_PRESETS
 from avlogs.types import SEGMENTATION_METHODS
 
@@ -38,19 +48,36 @@ def add_parser(sub: Any) -> None:
         " Unset flags come from --preset (or, with --resume, from the saved run).",
     )
     p.add_argument(
-        "--manifest", default=None, help="dataset manifest YAML (required unless --resume)"
+        "--manifest",
+        type=in_path,
+        default=None,
+        help="dataset manifest YAML file (required unless --resume)",
     )
-    p.add_argument("--root", default=None, help="data root (default: the manifest's root)")
-    p.add_argument("--out", default=None, help="run folder (default runs/train-PRESET)")
+    p.add_argument(
+        "--root", type=in_dir, default=None, help="data root (default: the manifest's root)"
+    )
+    p.add_argument(
+        "--out",
+        type=out_dir,
+        default=None,
+        metavar="DIR",
+        help="run folder (default runs/train-PRESET)",
+    )
     p.add_argument(
         "--preset", choices=sorted(TRAIN_PRESETS), default="demo", help="defaults for unset flags"
     )
-    p.add_argument("--epochs", type=int, default=None, help="epochs (preset)")
-    p.add_argument("--batch-size", type=int, default=None, help="images per step (preset)")
-    p.add_argument("--lr", type=float, default=None, help="learning rate (preset: 1e-3)")
-    p.add_argument("--optimizer", choices=["adam", "sgd"], default=None, help="(preset: adam)")
-    p.add_argument("--momentum", type=float, default=None, help="SGD momentum (0.9)")
-    p.add_argument("--weight-decay", type=float, default=None, help="L2 penalty (0)")
+    p.add_argument("--epochs", type=integer(1, 100_000), default=None, help="epochs (preset)")
+    p.add_argument(
+        "--batch-size", type=integer(1, 65_536), default=None, help="images per step (preset)"
+    )
+    p.add_argument(
+        "--lr", type=number(0, 10, low_open=True), default=None, help="learning rate (preset: 1e-3)"
+    )
+    p.add_argument(
+        "--optimizer", choices=["adam", "sgd"], default=None, help="optimizer (preset: adam)"
+    )
+    p.add_argument("--momentum", type=number(0, 1), default=None, help="SGD momentum (0.9)")
+    p.add_argument("--weight-decay", type=number(0, 1), default=None, help="L2 penalty (0)")
     p.add_argument(
         "--input-size", default=None, metavar="WxH", help="CNN input, e.g. 214x120 (preset)"
     )
@@ -59,16 +86,17 @@ def add_parser(sub: Any) -> None:
     )
     p.add_argument(
         "--classes",
+        type=name_list,
         default=None,
         help="comma-separated class names in output order (default: the manifest's classes"
         " that have frames)",
     )
     p.add_argument(
-        "--seed", type=int, default=None, help="seed of weights, shuffling, augmentation (0)"
+        "--seed", type=seed, default=None, help="seed of weights, shuffling, augmentation (0)"
     )
     p.add_argument(
         "--val-fraction",
-        type=float,
+        type=number(0, 1),
         default=None,
         help="share of each class's train flights held out when there is no val split (0.2)",
     )
@@ -87,13 +115,20 @@ def add_parser(sub: Any) -> None:
     )
     p.add_argument(
         "--kinds",
+        type=name_list,
         default=None,
         help="comma-separated flight kinds to train on (free-flight)",
     )
     p.add_argument("--device", default="auto", help="auto (CUDA when available), cpu, cuda[:N]")
-    p.add_argument("--workers", type=int, default=1, help="flights decoded in parallel")
-    p.add_argument("--threads", type=int, default=1, help="torch CPU threads")
-    p.add_argument("--cache-dir", default=None, help="frame cache folder (default ~/.cache/avlogs)")
+    p.add_argument("--workers", type=integer(1, 256), default=1, help="flights decoded in parallel")
+    p.add_argument("--threads", type=integer(1, 256), default=1, help="torch CPU threads")
+    p.add_argument(
+        "--cache-dir",
+        type=out_dir,
+        default=None,
+        metavar="DIR",
+        help="frame cache folder (default ~/.cache/avlogs)",
+    )
     p.add_argument("--no-cache", action="store_true", help="decode frames without caching them")
     p.add_argument("--resume", action="store_true", help="continue the run in --out")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
@@ -105,12 +140,8 @@ def run(args: argparse.Namespace) -> int:
     from avlogs.models import prepare_training, run_training, training_summary
     from avlogs.models.setup import options_from
 
-    def split(text: str | None) -> tuple[str, ...] | None:
-        return None if text is None else tuple(c.strip() for c in text.split(",") if c.strip())
-
     options = options_from(
         {**vars(args), "learning_rate": args.lr, "segmentation": args.segment}
-        | {"classes": split(args.classes), "kinds": split(args.kinds)}
         | {"cache_dir": False if args.no_cache else args.cache_dir}
     )
     out = Path(args.out) if args.out is not None else Path("runs") / f"train-{args.preset}"
@@ -119,7 +150,7 @@ def run(args: argparse.Namespace) -> int:
     result = run_training(plan, progress=not args.quiet)
     summary = training_summary(plan, result)
     if args.json:
-        print(json.dumps(summary))
+        print(dumps_strict(summary))
     else:
         val = "n/a" if summary["val_accuracy"] is None else f"{summary['val_accuracy']:.4f}"
         print(

@@ -3,10 +3,11 @@
 from __future__ import annotations
 
 import argparse
+import json
 import sys
 from typing import Any
 
-from avlogs.cli._common import add_verb
+from avlogs.cli._common import add_verb, in_path, integer, out_file
 from avlogs.io import schema as s
 
 
@@ -23,8 +24,12 @@ def add_parser(sub: Any) -> None:
         " decision, and the 3D scene (object, grid, camera trajectory and frustum). Open the"
         " file with `rerun FILE.rrd`.",
     )
-    p.add_argument("paths", nargs="+", metavar="PATH", help="flight logs or episodes (.mcap)")
-    p.add_argument("--out", default=None, metavar="FILE.rrd", help="recording file to write")
+    p.add_argument(
+        "paths", nargs="+", type=in_path, metavar="PATH", help="flight logs or episodes (.mcap)"
+    )
+    p.add_argument(
+        "--out", type=out_file, default=None, metavar="FILE.rrd", help="recording file to write"
+    )
     p.add_argument(
         "--spawn",
         action="store_true",
@@ -36,7 +41,9 @@ def add_parser(sub: Any) -> None:
         action="store_true",
         help="skip recomputing the segmentation mask, saliency map and salient regions",
     )
-    p.add_argument("--every", type=int, default=1, metavar="N", help="log every N-th frame")
+    p.add_argument(
+        "--every", type=integer(1, 1_000_000), default=1, metavar="N", help="log every N-th frame"
+    )
     p.add_argument(
         "--decode-scale",
         type=int,
@@ -47,6 +54,7 @@ def add_parser(sub: Any) -> None:
     p.add_argument("--image-topic", default=s.TOPIC_IMAGE, help="camera frame topic")
     p.add_argument("--pose-topic", default=s.TOPIC_POSE, help="camera pose topic")
     p.add_argument("--quiet", action="store_true", help="no progress lines")
+    p.add_argument("--json", action="store_true", help="print what was written as JSON")
 
 
 def run(args: argparse.Namespace) -> int:
@@ -71,6 +79,18 @@ def run(args: argparse.Namespace) -> int:
 
     result = record_flights(args.paths, args.out, config, progress=progress, warn=warn)
     n = len(result.recordings)
+    if args.json:
+        print(
+            json.dumps(
+                {
+                    "out": None if result.out is None else str(result.out),
+                    "spawned": result.spawned,
+                    "recordings": n,
+                    "steps": sum(r.steps for r in result.recordings),
+                }
+            )
+        )
+        return 0
     where = []
     if result.out is not None:
         where.append(f"wrote {result.out}")

@@ -9,8 +9,11 @@ segmented as the classifier will later see views. It returns a :class:`TrainingP
 run is reproducible and resumable there too), trains, and draws ``curves.png`` after
 every epoch. :func:`train_from_manifest` does both::
 
+    from avlogs.io.manifest import embedded_manifest
     from avlogs.models import TrainOptions, train_from_manifest
-    result = train_from_manifest("runs/mine", "data/manifest.yaml", TrainOptions(seed=1))
+    result = train_from_manifest(
+        "runs/mine", embedded_manifest(), TrainOptions(seed=1), root="runs/demo/data"
+    )
 
 ``avlogs train`` is exactly this call, with its flags as :class:`TrainOptions`.
 """
@@ -259,6 +262,11 @@ def prepare_training(
     smodel: dict[str, Any] = saved.get("model", {})
 
     manifest_path = _pick(manifest, sdata.get("manifest"), None)
+    if manifest_path is None and resume:
+        raise ConfigError(
+            f"{run} is not a training run to resume (it has no config.json); pass --out of a"
+            " run made by `avlogs train`, or --manifest to start a new run there."
+        )
     if manifest_path is None:
         raise ConfigError("Pass --manifest (the dataset's manifest.yaml) or --resume a run.")
     data_root = _pick(root, sdata.get("root"), None)

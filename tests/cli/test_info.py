@@ -9,9 +9,9 @@ import sys
 from avlogs.cli.main import main
 
 
-def test_help_lists_verbs(capsys):
-    assert main([]) == 0
-    out = capsys.readouterr().out
+def test_bare_avlogs_prints_help_and_exits_2(capsys):
+    assert main([]) == 2  # no verb is a usage error, as with git or docker
+    out = capsys.readouterr().err
     for verb in (
         "info",
         "simulate",
@@ -37,11 +37,7 @@ def test_python_m_avlogs_help():
 
 
 def test_unknown_verb_is_one_error_line(capsys):
-    import pytest
-
-    with pytest.raises(SystemExit) as exc:
-        main(["fly"])
-    assert exc.value.code == 2
+    assert main(["fly"]) == 2
     err = capsys.readouterr().err
     assert err.startswith("error: ") and "invalid choice: 'fly'" in err
 

@@ -116,11 +116,13 @@ def test_replay_cli_errors(tiny_pipeline: Path, tmp_path: Path, capsys):
     run = str(tiny_pipeline / "run")
     base = ["replay", "--run", run, "--out", str(tmp_path / "r"), "--quiet"]
     assert main([*base, "--mode", "active,flying"]) == 2
-    assert "unknown ['flying']" in _err(capsys)
+    assert "argument --mode: 'flying' is not one of passive, active" in _err(capsys)
+    assert main([*base, "--mode", "active,active"]) == 2
+    assert "active is given twice" in _err(capsys)
     assert main([*base, "--threshold", "1.5"]) == 2
-    assert "Threshold must be in (0, 1], got 1.5" in _err(capsys)
+    assert "argument --threshold: expected a number in (0, 1], got 1.5" in _err(capsys)
     assert main([*base, "--threshold", "high"]) == 2
-    assert "--threshold must be numbers" in _err(capsys)
+    assert "argument --threshold: expected a number in (0, 1], got 'high'" in _err(capsys)
     free = next((tiny_pipeline / "data" / "free").glob("*.mcap"))
     assert main([*base, "--flights", str(free)]) == 2
     assert "is not a grid scan (kind: free-flight)" in _err(capsys)

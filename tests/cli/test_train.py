@@ -205,9 +205,12 @@ def test_resume_with_a_checkpoint_of_another_architecture(
         (["--input-size", "8x8"], r"CnnConfig input 8x8 \(HxW\) is too small"),
         (["--input-size", "abc"], r"--input-size 'abc' is not WxH"),
         (["--input-size", "2000x1000"], r"input 2000x1000 \(WxH\) does not fit .* 428x240"),
-        (["--threads", "0"], "--threads must be >= 1, got 0"),
+        (["--threads", "0"], r"argument --threads: expected a whole number in \[1, 256\], got 0"),
         (["--device", "tpu"], "--device 'tpu' is unknown"),
-        (["--epochs", "0"], "epochs must be a positive int, got 0"),
+        (["--epochs", "0"], r"argument --epochs: expected a whole number in \[1, 100000\], got 0"),
+        (["--lr", "nan"], r"argument --lr: expected a number in \(0, 10\], got nan"),
+        (["--seed", "-1"], r"argument --seed: expected a whole number in \[0, 4294967295\]"),
+        (["--classes", "pen,pen"], "argument --classes: pen is given twice"),
         (["--classes", "pen,box"], r"labels \['mug'\] are not among the model's classes"),
     ],
 )
@@ -228,11 +231,13 @@ def test_manifest_without_training_frames(tmp_path: Path, capsys: pytest.Capture
     assert main(["train", "--out", str(tmp_path / "r"), "--quiet"]) == 2
     assert "Pass --manifest" in _error_line(capsys)
     assert main(["train", "--manifest", str(tmp_path / "none.yaml"), "--quiet"]) == 2
-    assert "Cannot read manifest" in _error_line(capsys)
+    assert "argument --manifest: no such file or folder" in _error_line(capsys)
 
 
 def test_eval_bad_run(tmp_path: Path, capsys: pytest.CaptureFixture[str]):
     assert main(["eval", "--run", str(tmp_path / "nothing")]) == 2
+    assert "argument --run: no such file or folder" in _error_line(capsys)
+    assert main(["eval", "--run", str(tmp_path)]) == 2
     assert "no config.json there" in _error_line(capsys)
     (tmp_path / "config.json").write_text("{}")
     assert main(["eval", "--run", str(tmp_path)]) == 2

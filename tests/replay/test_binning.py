@@ -83,4 +83,4 @@ def test_grid_needs_poses_and_valid_origin(tmp_path, capsys):
         )
         == 2
     )
-    assert "error: --origin must be three numbers 'x,y,z'" in capsys.readouterr().err
+    assert "error: argument --origin: expected three numbers 'x,y,z', got '1,2'" in capsys.readouterr().err
