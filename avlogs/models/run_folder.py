@@ -22,7 +22,7 @@ from typing import Any, Final
 
 import pandas as pd
 
-from avlogs.errors import ModelError
+from avlogs.errors import ConfigError, ModelError
 from avlogs.io.atomic import write_atomic
 from avlogs.io.jsonutil import dumps_strict
 from avlogs.models.checkpoint import Checkpoint, load_checkpoint
@@ -133,7 +133,15 @@ def check_resume(
 
 
 def resolve_checkpoint(run_dir: str | os.PathLike[str], checkpoint: str) -> Path:
-    """``best``/``last`` inside the run's ``checkpoints/``, or a checkpoint path."""
+    """``best``/``last`` inside the run's ``checkpoints/``, or a checkpoint path.
+
+    Raises:
+        ConfigError: An empty name, or one that names no file (a folder, ``.``).
+    """
+    if not str(checkpoint).strip() or Path(checkpoint).name in ("", ".", ".."):
+        raise ConfigError(
+            f"--checkpoint must be best, last or a checkpoint file, got {checkpoint!r}."
+        )
     if checkpoint in ("best", "last"):
         return Path(run_dir) / "checkpoints" / checkpoint
     return Path(checkpoint)
