@@ -12,6 +12,7 @@ import time
 from pathlib import Path
 
 import pandas as pd
+import pytest
 
 from avlogs.cli.main import main
 from avlogs.io import load_manifest, open_flight, verify_manifest
@@ -122,18 +123,20 @@ def _interrupt_when(proc: subprocess.Popen[str], ready, timeout_s: float = 120) 
     raise AssertionError("the process neither finished nor reached the interrupt point")
 
 
-def test_ctrl_c_during_parallel_simulate_is_one_line_and_leaves_nothing(tmp_path: Path):
-    """Ctrl-C while the workers start their renderers and while they write flights: one
-    ``error:`` line, exit 130, no traceback from any process, no ``.partial`` left."""
+@pytest.mark.parametrize("workers", [1, 2])
+def test_ctrl_c_during_simulate_is_one_line_and_leaves_nothing(tmp_path: Path, workers: int):
+    """Ctrl-C while the renderer starts (in this process, or in each worker) and while
+    flights are written: one ``error:`` line, exit 130, no traceback or "Exception
+    ignored" from any process, no ``.partial`` left."""
     points = {
-        "workers starting": lambda out: out.exists(),
+        "renderers starting": lambda out: out.exists(),
         "writing flights": lambda out: any(out.rglob("*.partial")),
     }
     for name, ready in points.items():
         out = tmp_path / name.replace(" ", "-")
         cmd = [*AVLOGS, "simulate", "--preset", "tiny", "--seed", "5", "--out", str(out)]
         proc = subprocess.Popen(
-            [*cmd, "--workers", "2", "--quiet"],
+            [*cmd, "--workers", str(workers), "--quiet"],
             stdout=subprocess.DEVNULL,
             stderr=subprocess.PIPE,
             text=True,
