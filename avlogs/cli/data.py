@@ -1,4 +1,5 @@
-"""``avlogs data``: check a dataset against its manifest; contact sheets of grid scans."""
+"""``avlogs data``: add flights to a manifest, check a dataset against its manifest, and
+draw contact sheets of grid scans."""
 
 from __future__ import annotations
 
@@ -8,21 +9,32 @@ import sys
 from pathlib import Path
 from typing import Any
 
-from avlogs.cli._common import add_action, add_verb, in_path, integer, out_file
+from avlogs.cli._common import (
+    add_action,
+    add_verb,
+    in_dir,
+    in_path,
+    integer,
+    name,
+    out_file,
+)
 from avlogs.errors import ConfigError
 from avlogs.io.manifest import embedded_manifest
 
 
 def add_parser(sub: Any) -> None:
-    """Register the ``data`` verb and its ``verify`` and ``sheet`` actions."""
+    """Register the ``data`` verb and its ``add``, ``verify`` and ``sheet`` actions."""
     p = add_verb(
         sub,
         "data",
-        "verify a dataset against its manifest, or draw a grid-scan contact sheet",
-        "Dataset tools: `verify` checks files, checksums, labels and ids against a"
-        " manifest; `sheet` draws a contact sheet PNG of a grid-scan flight.",
+        "add flights to a manifest, verify a dataset against it, or draw a contact sheet",
+        "Dataset tools: `add` appends hashed entries for flight logs (imported or any) to a"
+        " manifest, creating it if missing; `verify` checks files, checksums, labels and ids"
+        " against a manifest; `sheet` draws a contact sheet PNG of a grid-scan flight. The"
+        " manifest schema: docs/manifest.md.",
     )
     actions = p.add_subparsers(dest="action", metavar="ACTION", parser_class=type(p))
+    _add_add(actions)
     v = add_action(actions, "verify", "check a dataset against its manifest")
     v.add_argument("--manifest", default=str(embedded_manifest()), help="manifest YAML")
     v.add_argument(
@@ -47,8 +59,70 @@ def add_parser(sub: Any) -> None:
     s.add_argument("--json", action="store_true", help="print what was written as JSON")
 
 
+def _add_add(actions: Any) -> None:
+    a = add_action(actions, "add", "append flight logs to a manifest (created if missing)")
+    a.add_argument(
+        "flights",
+        nargs="+",
+        type=in_path,
+        metavar="FLIGHT",
+        help="flight logs (.mcap, e.g. from `avlogs import`) under the data root",
+    )
+    a.add_argument(
+        "--manifest",
+        type=out_file,
+        required=True,
+        metavar="FILE.yaml",
+        help="manifest YAML file to append to (created if missing; replaced atomically)",
+    )
+    a.add_argument(
+        "--root",
+        type=in_dir,
+        default=None,
+        metavar="DIR",
+        help="data root the entry paths are relative to (default: the manifest's `root`,"
+        " relative to its folder; for a new manifest, its folder)",
+    )
+    a.add_argument(
+        "--label",
+        type=name,
+        default=None,
+        help="object class of the flights (default: each file's own label; required when"
+        " it is 'unknown'; refused when the file names another)",
+    )
+    a.add_argument(
+        "--instance",
+        type=name,
+        default=None,
+        help="object instance of the flights; splits are by instance (default: each file's"
+        " own instance, else its flight id)",
+    )
+    a.add_argument(
+        "--split",
+        choices=["train", "val", "test"],
+        default=None,
+        help="dataset split of the flights (default: each file's own; required when it has none)",
+    )
+    a.add_argument(
+        "--id",
+        dest="flight_id",
+        type=name,
+        default=None,
+        help="flight id, for a single FLIGHT (default: the file's own flight id)",
+    )
+    a.add_argument(
+        "--name",
+        type=name,
+        default=None,
+        help="dataset name of a new manifest (default: the manifest file's name without .yaml)",
+    )
+    a.add_argument("--json", action="store_true", help="print the added entries as JSON")
+
+
 def run(args: argparse.Namespace) -> int:
     """Run the chosen action; ``verify`` exits 1 when it finds problems."""
+    if args.action == "add":
+        return _add(args)
     if args.action == "verify":
         return _verify(args)
     if args.action == "sheet":
@@ -60,7 +134,49 @@ def run(args: argparse.Namespace) -> int:
         )
         print(json.dumps({"out": str(out)}) if args.json else f"wrote {out}")
         return 0
-    raise ConfigError("`avlogs data` needs an action: verify or sheet (see --help).")
+    raise ConfigError("`avlogs data` needs an action: add, verify or sheet (see --help).")
+
+
+def _add(args: argparse.Namespace) -> int:
+    from avlogs.io.jsonutil import dumps_strict
+    from avlogs.io.manifest import add_flights
+
+    report = add_flights(
+        args.manifest,
+        args.flights,
+        root=args.root,
+        label=args.label,
+        instance=args.instance,
+        split=args.split,
+        flight_id=args.flight_id,
+        name=args.name,
+    )
+    for note in report.notes:
+        print(f"note: {note}", file=sys.stderr)
+    if args.json:
+        print(
+            dumps_strict(
+                {
+                    "manifest": str(report.path),
+                    "root": str(report.root),
+                    "created": report.created,
+                    "added": [e.to_dict() for e in report.added],
+                },
+                indent=2,
+            )
+        )
+        return 0
+    for e in report.added:
+        print(
+            f"added {e.flight_id}: {e.kind.value} of a {e.label} ({e.instance}, {e.split.value},"
+            f" {e.frames} frames) at {e.path}"
+        )
+    m = report.manifest
+    print(
+        f"{'created' if report.created else 'updated'} {report.path}: {len(m.entries)} flights,"
+        f" {m.frame_count} frames, classes {', '.join(m.classes)}; data root {report.root}"
+    )
+    return 0
 
 
 def _verify(args: argparse.Namespace) -> int:

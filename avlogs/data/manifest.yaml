@@ -6,7 +6,7 @@ classes: [pen, box, circle, rectangle, mug]
 flights:
 - id: demo-pen-00-free0
   path: free/demo-pen-00-free0.mcap
-  object: pen
+  label: pen
   instance: pen-00
   kind: free-flight
   split: train
@@ -43,7 +43,7 @@ flights:
   sha256: 7b18593776373ad444eacff8943e593804d85febbd86a549d8fea9a10c27a7ac
 - id: demo-pen-01-free0
   path: free/demo-pen-01-free0.mcap
-  object: pen
+  label: pen
   instance: pen-01
   kind: free-flight
   split: train
@@ -80,7 +80,7 @@ flights:
   sha256: bbe33fde66e936ee64efdbf95666a17441a915acfbd686e5d4fd362914dcb353
 - id: demo-pen-02-free0
   path: free/demo-pen-02-free0.mcap
-  object: pen
+  label: pen
   instance: pen-02
   kind: free-flight
   split: train
@@ -117,7 +117,7 @@ flights:
   sha256: 5e26543f8e6197b5b88f4aa5bcd839c6ec0e8300f50eee4b55f48bcb5216d83c
 - id: demo-pen-03-free0
   path: free/demo-pen-03-free0.mcap
-  object: pen
+  label: pen
   instance: pen-03
   kind: free-flight
   split: train
@@ -154,7 +154,7 @@ flights:
   sha256: 13fc6d5bc798c8f713da81a3dc88a2fc6418d80f3d6f312577ab2c795825de91
 - id: demo-pen-04-free0
   path: free/demo-pen-04-free0.mcap
-  object: pen
+  label: pen
   instance: pen-04
   kind: free-flight
   split: train
@@ -191,7 +191,7 @@ flights:
   sha256: c2a37cf3b15737770ebde37a285e23b01428cd8d0b3b24487bb3dc0a81514103
 - id: demo-pen-05-free0
   path: free/demo-pen-05-free0.mcap
-  object: pen
+  label: pen
   instance: pen-05
   kind: free-flight
   split: train
@@ -228,7 +228,7 @@ flights:
   sha256: e3f6b35b0a2e5abf5ae88239bf464e782422481aacb3f244f6fff08474802ab6
 - id: demo-pen-06-free0
   path: free/demo-pen-06-free0.mcap
-  object: pen
+  label: pen
   instance: pen-06
   kind: free-flight
   split: train
@@ -265,7 +265,7 @@ flights:
   sha256: b492e2699cc79cb6128b4fe774b15dfb381b55d2f58509562309026aa4c6fc6c
 - id: demo-pen-07-free0
   path: free/demo-pen-07-free0.mcap
-  object: pen
+  label: pen
   instance: pen-07
   kind: free-flight
   split: train
@@ -302,7 +302,7 @@ flights:
   sha256: 8cdc8f01de350455057895ef8d213089ffb80d9b3831e27c99b9f5329480892b
 - id: demo-pen-08-free0
   path: free/demo-pen-08-free0.mcap
-  object: pen
+  label: pen
   instance: pen-08
   kind: free-flight
   split: train
@@ -339,7 +339,7 @@ flights:
   sha256: 27fb3646606b5a1edd2e4e97d30cd66ba9d16c7b9d9a1ca7e0a40f1c7e5d6329
 - id: demo-pen-09-free0
   path: free/demo-pen-09-free0.mcap
-  object: pen
+  label: pen
   instance: pen-09
   kind: free-flight
   split: train
@@ -376,7 +376,7 @@ flights:
   sha256: 136aa2fae23b0ff0994824a06216b08929fad60c16e54b4d644b18c84986e18b
 - id: demo-pen-10-free0
   path: free/demo-pen-10-free0.mcap
-  object: pen
+  label: pen
   instance: pen-10
   kind: free-flight
   split: train
@@ -413,7 +413,7 @@ flights:
   sha256: d129783ccebc1b6b83fbdbca12009b3521fa6f3f183a3f15bdc8fbaea181c62d
 - id: demo-pen-11-free0
   path: free/demo-pen-11-free0.mcap
-  object: pen
+  label: pen
   instance: pen-11
   kind: free-flight
   split: train
@@ -450,7 +450,7 @@ flights:
   sha256: 61169544c4a50518949d254aeba19ebff78be6ef732c8fee5a41c842e601f0c0
 - id: demo-pen-12-free0
   path: free/demo-pen-12-free0.mcap
-  object: pen
+  label: pen
   instance: pen-12
   kind: free-flight
   split: train
@@ -487,7 +487,7 @@ flights:
   sha256: 5223b16392636e28891df7551f00560e91cee96e8e7d466d1fe5f924b46222d6
 - id: demo-pen-13-free0
   path: free/demo-pen-13-free0.mcap
-  object: pen
+  label: pen
   instance: pen-13
   kind: free-flight
   split: train
@@ -524,7 +524,7 @@ flights:
   sha256: ae6bd4226600c129f31ddad042592620d9691c1eeaff0cd98e8f66121d445ff0
 - id: demo-pen-14-free0
   path: free/demo-pen-14-free0.mcap
-  object: pen
+  label: pen
   instance: pen-14
   kind: free-flight
   split: train
@@ -561,7 +561,7 @@ flights:
   sha256: c5e00c58eb88796a3ff6372f4922da8536767f3f4ce0b639833d27966bb5f12f
 - id: demo-pen-15-free0
   path: free/demo-pen-15-free0.mcap
-  object: pen
+  label: pen
   instance: pen-15
   kind: free-flight
   split: train
@@ -598,7 +598,7 @@ flights:
   sha256: 41930546a55adb2804485fb7dcead38a2b61d8e8d8a4d5b1fc542b3cec773306
 - id: demo-pen-16-free0
   path: free/demo-pen-16-free0.mcap
-  object: pen
+  label: pen
   instance: pen-16
   kind: free-flight
   split: train
@@ -635,7 +635,7 @@ flights:
   sha256: 2719220e51bda6872ac0ea13e7b5a6900307b059697d43ab358a16020c0f6ab5
 - id: demo-pen-17-free0
   path: free/demo-pen-17-free0.mcap
-  object: pen
+  label: pen
   instance: pen-17
   kind: free-flight
   split: train
@@ -672,7 +672,7 @@ flights:
   sha256: 6a093c30cc5329c586bd23c514f3406260f67986853526622dd0cdedb6333fe5
 - id: demo-pen-18-free0
   path: free/demo-pen-18-free0.mcap
-  object: pen
+  label: pen
   instance: pen-18
   kind: free-flight
   split: train
@@ -709,7 +709,7 @@ flights:
   sha256: 7947e961f208f84177a3223594f7cbf8973abf9d304cdd56417d87f3ea9ce06c
 - id: demo-pen-19-free0
   path: free/demo-pen-19-free0.mcap
-  object: pen
+  label: pen
   instance: pen-19
   kind: free-flight
   split: train
@@ -746,7 +746,7 @@ flights:
   sha256: 0fa90b41c2b5466c33f31fcc352cbebf7684c6ae017d476251fca589c427e728
 - id: demo-pen-20-free0
   path: free/demo-pen-20-free0.mcap
-  object: pen
+  label: pen
   instance: pen-20
   kind: free-flight
   split: train
@@ -783,7 +783,7 @@ flights:
   sha256: 5226a714d26412949987100fd453dffb38368b4fa4e4cccce2711476b4987d59
 - id: demo-pen-21-free0
   path: free/demo-pen-21-free0.mcap
-  object: pen
+  label: pen
   instance: pen-21
   kind: free-flight
   split: train
@@ -820,7 +820,7 @@ flights:
   sha256: 1654df331426e2128b83186f8ba708702698f973b61fdb40ae17d059daaeceb2
 - id: demo-pen-22-free0
   path: free/demo-pen-22-free0.mcap
-  object: pen
+  label: pen
   instance: pen-22
   kind: free-flight
   split: train
@@ -857,7 +857,7 @@ flights:
   sha256: aa9c7bdcec081693e9bec736186987ff6227ef00f8548d3d0837eca2049a4944
 - id: demo-pen-23-free0
   path: free/demo-pen-23-free0.mcap
-  object: pen
+  label: pen
   instance: pen-23
   kind: free-flight
   split: train
@@ -894,7 +894,7 @@ flights:
   sha256: 27042c3c56451a6c9f1847bad25978a56c774b3a3f20b89c18e1d7d91c92d480
 - id: demo-pen-24-free0
   path: free/demo-pen-24-free0.mcap
-  object: pen
+  label: pen
   instance: pen-24
   kind: free-flight
   split: train
@@ -931,7 +931,7 @@ flights:
   sha256: 87ee86e160855e5b09295b7e4998b5f7dfd82ed4d923e65b74dfb5a24771b749
 - id: demo-pen-25-free0
   path: free/demo-pen-25-free0.mcap
-  object: pen
+  label: pen
   instance: pen-25
   kind: free-flight
   split: train
@@ -968,7 +968,7 @@ flights:
   sha256: 54cd33d8e04fc37c38e37584fdc2db3f722aaa31403fcc64a9aadee1d5f88cd6
 - id: demo-pen-26-free0
   path: free/demo-pen-26-free0.mcap
-  object: pen
+  label: pen
   instance: pen-26
   kind: free-flight
   split: train
@@ -1005,7 +1005,7 @@ flights:
   sha256: 515e20178deee59228f91efdf0a616b9a7cb06f885c1244c2d61de8b588efdfe
 - id: demo-pen-27-free0
   path: free/demo-pen-27-free0.mcap
-  object: pen
+  label: pen
   instance: pen-27
   kind: free-flight
   split: train
@@ -1042,7 +1042,7 @@ flights:
   sha256: ddaca570200d2f528cf2926e1275d02a73d932309c0e566c661bc3fb7619306a
 - id: demo-pen-28-free0
   path: free/demo-pen-28-free0.mcap
-  object: pen
+  label: pen
   instance: pen-28
   kind: free-flight
   split: train
@@ -1079,7 +1079,7 @@ flights:
   sha256: f4860ff15fbebd909ae6d9ec636540665f54a0aebd353e579fb03508144f1d9e
 - id: demo-pen-29-free0
   path: free/demo-pen-29-free0.mcap
-  object: pen
+  label: pen
   instance: pen-29
   kind: free-flight
   split: train
@@ -1116,7 +1116,7 @@ flights:
   sha256: c9772cd90de38d2292613faff489ba8d430344eabf9588aef2e0acb2528bde6d
 - id: demo-pen-30-free0
   path: free/demo-pen-30-free0.mcap
-  object: pen
+  label: pen
   instance: pen-30
   kind: free-flight
   split: train
@@ -1153,7 +1153,7 @@ flights:
   sha256: fdfbfc1b5a1f2f8ca139785fcce00a3a2dba71e6093af7f3fd00f3ce1be04127
 - id: demo-pen-31-free0
   path: free/demo-pen-31-free0.mcap
-  object: pen
+  label: pen
   instance: pen-31
   kind: free-flight
   split: train
@@ -1190,7 +1190,7 @@ flights:
   sha256: 857b4edc3dd79f2b8465e14d193a1c3b2a3c24b459e9b40c7bedbfe379502730
 - id: demo-pen-32-free0
   path: free/demo-pen-32-free0.mcap
-  object: pen
+  label: pen
   instance: pen-32
   kind: free-flight
   split: train
@@ -1227,7 +1227,7 @@ flights:
   sha256: 0b0c7ede9ab2de9cd8c2f7142cbccccfd8f49afed5fa5430b38215bd855f28c3
 - id: demo-pen-33-free0
   path: free/demo-pen-33-free0.mcap
-  object: pen
+  label: pen
   instance: pen-33
   kind: free-flight
   split: train
@@ -1264,7 +1264,7 @@ flights:
   sha256: cab37fcb23766aa4b4a4d105d9ff43c160e1c1dce50395a79a361057c1bcafc4
 - id: demo-pen-34-free0
   path: free/demo-pen-34-free0.mcap
-  object: pen
+  label: pen
   instance: pen-34
   kind: free-flight
   split: train
@@ -1301,7 +1301,7 @@ flights:
   sha256: a19ff90bf6cddacd4e6475745ab98a5a1d297c8ea6ed9ff7eacf1d1d83fd4d5a
 - id: demo-pen-35-free0
   path: free/demo-pen-35-free0.mcap
-  object: pen
+  label: pen
   instance: pen-35
   kind: free-flight
   split: train
@@ -1338,7 +1338,7 @@ flights:
   sha256: 5890e4efda8128179e42d87a59bdb1e2ba1adb29071abfa1c68c4be4a7681112
 - id: demo-pen-36-free0
   path: free/demo-pen-36-free0.mcap
-  object: pen
+  label: pen
   instance: pen-36
   kind: free-flight
   split: train
@@ -1375,7 +1375,7 @@ flights:
   sha256: 774aaf41ecefebf14434f578a9838c831a1501e2ce1ea91888a8a5ac11a0e33c
 - id: demo-pen-37-free0
   path: free/demo-pen-37-free0.mcap
-  object: pen
+  label: pen
   instance: pen-37
   kind: free-flight
   split: train
@@ -1412,7 +1412,7 @@ flights:
   sha256: 3c74a8f12328695f696d048829242067efb5172784dc9404e39898c76beac92f
 - id: demo-pen-38-free0
   path: free/demo-pen-38-free0.mcap
-  object: pen
+  label: pen
   instance: pen-38
   kind: free-flight
   split: train
@@ -1449,7 +1449,7 @@ flights:
   sha256: 9c0bd63cfa914d19d0824fb2dbd37a4a022456e093cbd893a8fd46a9b89404e1
 - id: demo-pen-39-free0
   path: free/demo-pen-39-free0.mcap
-  object: pen
+  label: pen
   instance: pen-39
   kind: free-flight
   split: train
@@ -1486,7 +1486,7 @@ flights:
   sha256: c4a4de6dfebcd2de850d7c0141624951ee719c42334618eae49a602dbb36cec8
 - id: demo-pen-40-free0
   path: free/demo-pen-40-free0.mcap
-  object: pen
+  label: pen
   instance: pen-40
   kind: free-flight
   split: val
@@ -1523,7 +1523,7 @@ flights:
   sha256: 52d905dffa2665eb6caffcc6b1e0c49edf1ba1cdbdc1a244ee6b44865dac9886
 - id: demo-pen-41-free0
   path: free/demo-pen-41-free0.mcap
-  object: pen
+  label: pen
   instance: pen-41
   kind: free-flight
   split: val
@@ -1560,7 +1560,7 @@ flights:
   sha256: 8ad227ec0d7b1c3ab67e1ad9eea922f2dc6e68282190edd7f5d8201f1fc4c70a
 - id: demo-pen-42-free0
   path: free/demo-pen-42-free0.mcap
-  object: pen
+  label: pen
   instance: pen-42
   kind: free-flight
   split: val
@@ -1597,7 +1597,7 @@ flights:
   sha256: 20082e7340912ea1dae60312d56b81cd2e5abb002e75746e2f49e95d773c590f
 - id: demo-pen-43-free0
   path: free/demo-pen-43-free0.mcap
-  object: pen
+  label: pen
   instance: pen-43
   kind: free-flight
   split: test
@@ -1634,7 +1634,7 @@ flights:
   sha256: d3c845de7d4fcb615c4d83437c7148780c45d17dfa3263317d69210ce9984ef7
 - id: demo-pen-44-free0
   path: free/demo-pen-44-free0.mcap
-  object: pen
+  label: pen
   instance: pen-44
   kind: free-flight
   split: test
@@ -1671,7 +1671,7 @@ flights:
   sha256: 519b81b01ae8ab29b01514fe9dcddacbda051a4a829f5205bdab0dfe469ccbf5
 - id: demo-pen-45-free0
   path: free/demo-pen-45-free0.mcap
-  object: pen
+  label: pen
   instance: pen-45
   kind: free-flight
   split: test
@@ -1708,7 +1708,7 @@ flights:
   sha256: e93bfd8bc55848d8b180d205f95708e61680c35143002a4516b9bd1d60d1d3ae
 - id: demo-pen-46-free0
   path: free/demo-pen-46-free0.mcap
-  object: pen
+  label: pen
   instance: pen-46
   kind: free-flight
   split: test
@@ -1745,7 +1745,7 @@ flights:
   sha256: f5bb717052538c464f5a9305cdcce598f3eb5b41e6209511db0e6ecb1b6b4c7c
 - id: demo-pen-47-free0
   path: free/demo-pen-47-free0.mcap
-  object: pen
+  label: pen
   instance: pen-47
   kind: free-flight
   split: test
@@ -1782,7 +1782,7 @@ flights:
   sha256: 60e14d45c164d673adc4b2d9e8392d9195b839acdc3b495b278d7bf03e519989
 - id: demo-box-00-free0
   path: free/demo-box-00-free0.mcap
-  object: box
+  label: box
   instance: box-00
   kind: free-flight
   split: train
@@ -1819,7 +1819,7 @@ flights:
   sha256: ded83141e39ba9aab3008421e069a3cdaf4b3c5f0507996f711eec22b6bc6564
 - id: demo-box-01-free0
   path: free/demo-box-01-free0.mcap
-  object: box
+  label: box
   instance: box-01
   kind: free-flight
   split: train
@@ -1856,7 +1856,7 @@ flights:
   sha256: 16392eb9b19033d951954e7b7e1a93d221fc21f6c3760441830429c726287229
 - id: demo-box-02-free0
   path: free/demo-box-02-free0.mcap
-  object: box
+  label: box
   instance: box-02
   kind: free-flight
   split: train
@@ -1893,7 +1893,7 @@ flights:
   sha256: 9920a6856eea6cc3535fe3b674fe14ce9463f8a9cdaa2b0a214bc3ca8753ecf6
 - id: demo-box-03-free0
   path: free/demo-box-03-free0.mcap
-  object: box
+  label: box
   instance: box-03
   kind: free-flight
   split: train
@@ -1930,7 +1930,7 @@ flights:
   sha256: c19826db7d5d2ba9fa40122b7ee356c30d0894b6370e73381c7c713511274333
 - id: demo-box-04-free0
   path: free/demo-box-04-free0.mcap
-  object: box
+  label: box
   instance: box-04
   kind: free-flight
   split: train
@@ -1967,7 +1967,7 @@ flights:
   sha256: 224fce6badc828d0b158a8e08d2e9cf2a0a609be5ca115f875e669bd53c2f026
 - id: demo-box-05-free0
   path: free/demo-box-05-free0.mcap
-  object: box
+  label: box
   instance: box-05
   kind: free-flight
   split: train
@@ -2004,7 +2004,7 @@ flights:
   sha256: 94d03a3abfe453128b6947ad8b6e0afb63cd24cda30418bde2b364b84dd74ab3
 - id: demo-box-06-free0
   path: free/demo-box-06-free0.mcap
-  object: box
+  label: box
   instance: box-06
   kind: free-flight
   split: train
@@ -2041,7 +2041,7 @@ flights:
   sha256: 6bbdf92c90c285ced1c5d4f3e78f95db05f77eb6aff52dd6f61409597414ab55
 - id: demo-box-07-free0
   path: free/demo-box-07-free0.mcap
-  object: box
+  label: box
   instance: box-07
   kind: free-flight
   split: train
@@ -2078,7 +2078,7 @@ flights:
   sha256: 7102b155b5395e92480fc8ef6312a1ca4871efeccd92b59089a6897b00006ce3
 - id: demo-box-08-free0
   path: free/demo-box-08-free0.mcap
-  object: box
+  label: box
   instance: box-08
   kind: free-flight
   split: train
@@ -2115,7 +2115,7 @@ flights:
   sha256: 7f315e9e9b620abc0939cb534349a2cfe62c17578a5fa4f40b39b95af2c0d26b
 - id: demo-box-09-free0
   path: free/demo-box-09-free0.mcap
-  object: box
+  label: box
   instance: box-09
   kind: free-flight
   split: train
@@ -2152,7 +2152,7 @@ flights:
   sha256: 7cc7640a08c50d921293699a3e811229ad461d92d4220e4343c70d595c61d315
 - id: demo-box-10-free0
   path: free/demo-box-10-free0.mcap
-  object: box
+  label: box
   instance: box-10
   kind: free-flight
   split: train
@@ -2189,7 +2189,7 @@ flights:
   sha256: 6d37369d9aed6f3060700e709a2978181404b7e540ea6bbb22a2247e67a553da
 - id: demo-box-11-free0
   path: free/demo-box-11-free0.mcap
-  object: box
+  label: box
   instance: box-11
   kind: free-flight
   split: train
@@ -2226,7 +2226,7 @@ flights:
   sha256: 2a058b49bef3dec6f44feefa8b5f7b69effaf3db3750e71f59494d84caff196b
 - id: demo-box-12-free0
   path: free/demo-box-12-free0.mcap
-  object: box
+  label: box
   instance: box-12
   kind: free-flight
   split: train
@@ -2263,7 +2263,7 @@ flights:
   sha256: 00f32e64340ab88867d57616d8f74f9489d39e3d358e1a198979df804de17eb7
 - id: demo-box-13-free0
   path: free/demo-box-13-free0.mcap
-  object: box
+  label: box
   instance: box-13
   kind: free-flight
   split: train
@@ -2300,7 +2300,7 @@ flights:
   sha256: 30562c4d4ad469ab17097a88319b48ab84bf9dcc545371e70faa93dfb8d8ed69
 - id: demo-box-14-free0
   path: free/demo-box-14-free0.mcap
-  object: box
+  label: box
   instance: box-14
   kind: free-flight
   split: train
@@ -2337,7 +2337,7 @@ flights:
   sha256: c37352c02dbffd8d0271452dae7955bd0f96f14f1252425b1fd94b0678a31d2b
 - id: demo-box-15-free0
   path: free/demo-box-15-free0.mcap
-  object: box
+  label: box
   instance: box-15
   kind: free-flight
   split: train
@@ -2374,7 +2374,7 @@ flights:
   sha256: 31cdf7e7862d63b5daa50a44941c5662587c4fcf2832d75d06a99f8b3b79ed0a
 - id: demo-box-16-free0
   path: free/demo-box-16-free0.mcap
-  object: box
+  label: box
   instance: box-16
   kind: free-flight
   split: train
@@ -2411,7 +2411,7 @@ flights:
   sha256: e1d4a6ade7ee36349c2b29c4dd622fb5d486c1dfc4dc296d37d0d3a22b7eade7
 - id: demo-box-17-free0
   path: free/demo-box-17-free0.mcap
-  object: box
+  label: box
   instance: box-17
   kind: free-flight
   split: train
@@ -2448,7 +2448,7 @@ flights:
   sha256: fd8d2042458e644f65211b0643206f6b243ea31bbfaf5f6deaef4fef8a4e8c72
 - id: demo-box-18-free0
   path: free/demo-box-18-free0.mcap
-  object: box
+  label: box
   instance: box-18
   kind: free-flight
   split: train
@@ -2485,7 +2485,7 @@ flights:
   sha256: 3f622370b99e90b1ffcd9226f95c42b52b08df91aed522f5af8757f32bfc6d3b
 - id: demo-box-19-free0
   path: free/demo-box-19-free0.mcap
-  object: box
+  label: box
   instance: box-19
   kind: free-flight
   split: train
@@ -2522,7 +2522,7 @@ flights:
   sha256: e498554556bd05740c68481832c80445e1b7f35e87754763d49af92eeedc3716
 - id: demo-box-20-free0
   path: free/demo-box-20-free0.mcap
-  object: box
+  label: box
   instance: box-20
   kind: free-flight
   split: train
@@ -2559,7 +2559,7 @@ flights:
   sha256: c21f223fb00193e54ba227ebbdbeee87a7c43b2c892c1fea00cb22d681422781
 - id: demo-box-21-free0
   path: free/demo-box-21-free0.mcap
-  object: box
+  label: box
   instance: box-21
   kind: free-flight
   split: train
@@ -2596,7 +2596,7 @@ flights:
   sha256: 17ef0df72d70dabead18addbea4b03ad40b8d10081923e8c2d4aa7ee88a21871
 - id: demo-box-22-free0
   path: free/demo-box-22-free0.mcap
-  object: box
+  label: box
   instance: box-22
   kind: free-flight
   split: train
@@ -2633,7 +2633,7 @@ flights:
   sha256: dadc25a871b7113075a3e762e74a5b1ae6c03d0f80506f6aa921f7ccb29d01af
 - id: demo-box-23-free0
   path: free/demo-box-23-free0.mcap
-  object: box
+  label: box
   instance: box-23
   kind: free-flight
   split: train
@@ -2670,7 +2670,7 @@ flights:
   sha256: f0529e79018d13b6dc16a7dec4ca44b51d429d10f46b2680d730a5dd3a669263
 - id: demo-box-24-free0
   path: free/demo-box-24-free0.mcap
-  object: box
+  label: box
   instance: box-24
   kind: free-flight
   split: train
@@ -2707,7 +2707,7 @@ flights:
   sha256: b87b376fd30e4d075548ebadc194aef2f4cdf2cc30aa94936443e2087bafa53f
 - id: demo-box-25-free0
   path: free/demo-box-25-free0.mcap
-  object: box
+  label: box
   instance: box-25
   kind: free-flight
   split: train
@@ -2744,7 +2744,7 @@ flights:
   sha256: 5cb77abc2d9442082df4ae5433ef8e726116b1478004caa8d37f01a702ff278d
 - id: demo-box-26-free0
   path: free/demo-box-26-free0.mcap
-  object: box
+  label: box
   instance: box-26
   kind: free-flight
   split: train
@@ -2781,7 +2781,7 @@ flights:
   sha256: 65d46eca7a57155c112fea89700868d1d27730ecbcafa3ea674274e8817a30df
 - id: demo-box-27-free0
   path: free/demo-box-27-free0.mcap
-  object: box
+  label: box
   instance: box-27
   kind: free-flight
   split: train
@@ -2818,7 +2818,7 @@ flights:
   sha256: b0738f9020ab7003d7ff74d72cd63f63b51e715bf6b239749b2abf311c3f8151
 - id: demo-box-28-free0
   path: free/demo-box-28-free0.mcap
-  object: box
+  label: box
   instance: box-28
   kind: free-flight
   split: train
@@ -2855,7 +2855,7 @@ flights:
   sha256: e26ef0a4d604e9996ff011a45adee83d29decc574f6b270a47efa8621109157b
 - id: demo-box-29-free0
   path: free/demo-box-29-free0.mcap
-  object: box
+  label: box
   instance: box-29
   kind: free-flight
   split: train
@@ -2892,7 +2892,7 @@ flights:
   sha256: 9ee5b243f54a0ccd5c70b48ee2b854846ecbbcca049a2ee2297bdfb0ccd0a212
 - id: demo-box-30-free0
   path: free/demo-box-30-free0.mcap
-  object: box
+  label: box
   instance: box-30
   kind: free-flight
   split: train
@@ -2929,7 +2929,7 @@ flights:
   sha256: 325f6a3c1d179e09ad3c60bf2155343742500548cb894a3acbc8ab12df1feba0
 - id: demo-box-31-free0
   path: free/demo-box-31-free0.mcap
-  object: box
+  label: box
   instance: box-31
   kind: free-flight
   split: train
@@ -2966,7 +2966,7 @@ flights:
   sha256: 92aa1c14874a0c218a4a85f6a2485b7da9708573a85803b8ea651491711c26a8
 - id: demo-box-32-free0
   path: free/demo-box-32-free0.mcap
-  object: box
+  label: box
   instance: box-32
   kind: free-flight
   split: train
@@ -3003,7 +3003,7 @@ flights:
   sha256: fb62cd6d4ca9ae0e80fa95f22828605c158cdde7ba06ffe695a110bda2e3e0e7
 - id: demo-box-33-free0
   path: free/demo-box-33-free0.mcap
-  object: box
+  label: box
   instance: box-33
   kind: free-flight
   split: train
@@ -3040,7 +3040,7 @@ flights:
   sha256: 6d901fde856d2670886a9e838c0e0357d9183b28f883dbfa68fa1c7654ebb867
 - id: demo-box-34-free0
   path: free/demo-box-34-free0.mcap
-  object: box
+  label: box
   instance: box-34
   kind: free-flight
   split: train
@@ -3077,7 +3077,7 @@ flights:
   sha256: 899a9d33902a9442fe0ddeba747bd77acd997e500f819f19ae2961458ba3f8b0
 - id: demo-box-35-free0
   path: free/demo-box-35-free0.mcap
-  object: box
+  label: box
   instance: box-35
   kind: free-flight
   split: train
@@ -3114,7 +3114,7 @@ flights:
   sha256: 3b6a10d9312ba8ed4b8dbe678cb0d7e562c53997bc0222234c7fc9684bd2edec
 - id: demo-box-36-free0
   path: free/demo-box-36-free0.mcap
-  object: box
+  label: box
   instance: box-36
   kind: free-flight
   split: train
@@ -3151,7 +3151,7 @@ flights:
   sha256: 883f405374b755d67bed41a7eb4f53b7e9633c49706bb576ff7f90c3603f5dde
 - id: demo-box-37-free0
   path: free/demo-box-37-free0.mcap
-  object: box
+  label: box
   instance: box-37
   kind: free-flight
   split: train
@@ -3188,7 +3188,7 @@ flights:
   sha256: 57abf94a0dfa5d1fc5258ffd30de90a5745a78820dbfdb77ba217421a9a11167
 - id: demo-box-38-free0
   path: free/demo-box-38-free0.mcap
-  object: box
+  label: box
   instance: box-38
   kind: free-flight
   split: train
@@ -3225,7 +3225,7 @@ flights:
   sha256: 4ff478b610abac1545b8969844e7b3e268263ecba2f12eaa3bb638d6a011a0b4
 - id: demo-box-39-free0
   path: free/demo-box-39-free0.mcap
-  object: box
+  label: box
   instance: box-39
   kind: free-flight
   split: train
@@ -3262,7 +3262,7 @@ flights:
   sha256: 679686ecfdb9fd50c1e023a92ac88b8646a84117c344c65a7be0d8fc208b80c3
 - id: demo-box-40-free0
   path: free/demo-box-40-free0.mcap
-  object: box
+  label: box
   instance: box-40
   kind: free-flight
   split: val
@@ -3299,7 +3299,7 @@ flights:
   sha256: 6f38ed9b24b12245034fed22d409ff03223d5bd62943daeec2013bce2486388c
 - id: demo-box-41-free0
   path: free/demo-box-41-free0.mcap
-  object: box
+  label: box
   instance: box-41
   kind: free-flight
   split: val
@@ -3336,7 +3336,7 @@ flights:
   sha256: e6fc6d1930e5a6c006db633fa6384df4d3c7e6452c4cb988440d879d74b8ed29
 - id: demo-box-42-free0
   path: free/demo-box-42-free0.mcap
-  object: box
+  label: box
   instance: box-42
   kind: free-flight
   split: val
@@ -3373,7 +3373,7 @@ flights:
   sha256: 0754986d8a224b14149240b62be378f703168f86c098df15a17c117582b04029
 - id: demo-box-43-free0
   path: free/demo-box-43-free0.mcap
-  object: box
+  label: box
   instance: box-43
   kind: free-flight
   split: test
@@ -3410,7 +3410,7 @@ flights:
   sha256: 1e5178907ed5135b343f79b988d9b3980db40f06730b897a54f72feb360c9337
 - id: demo-box-44-free0
   path: free/demo-box-44-free0.mcap
-  object: box
+  label: box
   instance: box-44
   kind: free-flight
   split: test
@@ -3447,7 +3447,7 @@ flights:
   sha256: 672ba549c0e1eb81d713049478a3ecaea884a5740ef246b82efb96ec64b4ca85
 - id: demo-box-45-free0
   path: free/demo-box-45-free0.mcap
-  object: box
+  label: box
   instance: box-45
   kind: free-flight
   split: test
@@ -3484,7 +3484,7 @@ flights:
   sha256: 7f985e5b6183508f20fb6a7b0c605c3bdff74eb1fa8abbe905fed47782dca2f0
 - id: demo-box-46-free0
   path: free/demo-box-46-free0.mcap
-  object: box
+  label: box
   instance: box-46
   kind: free-flight
   split: test
@@ -3521,7 +3521,7 @@ flights:
   sha256: 8dcbf74fdd1dd20c1078e3806a6887bd844b492e421835eb69d910a67022fa78
 - id: demo-box-47-free0
   path: free/demo-box-47-free0.mcap
-  object: box
+  label: box
   instance: box-47
   kind: free-flight
   split: test
@@ -3558,7 +3558,7 @@ flights:
   sha256: 9640b4986eaaa31e372b3d51f58c567f34ab4fbcfd2822c95a5122cc72ffc0ba
 - id: demo-circle-00-free0
   path: free/demo-circle-00-free0.mcap
-  object: circle
+  label: circle
   instance: circle-00
   kind: free-flight
   split: train
@@ -3595,7 +3595,7 @@ flights:
   sha256: 0837c0351fb74aa2191d44db21c1b718b22ad5bd4ea88c5fa136b00e7dc276d0
 - id: demo-circle-01-free0
   path: free/demo-circle-01-free0.mcap
-  object: circle
+  label: circle
   instance: circle-01
   kind: free-flight
   split: train
@@ -3632,7 +3632,7 @@ flights:
   sha256: a6a3cac100d67e85f833f73dedd43b60c85b11cb0afce11b67e3cbafaa11aade
 - id: demo-circle-02-free0
   path: free/demo-circle-02-free0.mcap
-  object: circle
+  label: circle
   instance: circle-02
   kind: free-flight
   split: train
@@ -3669,7 +3669,7 @@ flights:
   sha256: 1fed0062272ce747425f983ddbbe30a3f21aefbc9b6aef1a58dedc3ad222d746
 - id: demo-circle-03-free0
   path: free/demo-circle-03-free0.mcap
-  object: circle
+  label: circle
   instance: circle-03
   kind: free-flight
   split: train
@@ -3706,7 +3706,7 @@ flights:
   sha256: a1fb2533510672e917050f51330c72ebe106683d26150b528b0dd0dd266fec18
 - id: demo-circle-04-free0
   path: free/demo-circle-04-free0.mcap
-  object: circle
+  label: circle
   instance: circle-04
   kind: free-flight
   split: train
@@ -3743,7 +3743,7 @@ flights:
   sha256: cf2da8c2f942e62934dcd1a1008e4be41527ba5d88a9f83e4a0dcd816485e024
 - id: demo-circle-05-free0
   path: free/demo-circle-05-free0.mcap
-  object: circle
+  label: circle
   instance: circle-05
   kind: free-flight
   split: train
@@ -3780,7 +3780,7 @@ flights:
   sha256: bf0d2de97a53269bc25c3ee4c13a4d6281dfd9420f794e10f8ff44072aa233f4
 - id: demo-circle-06-free0
   path: free/demo-circle-06-free0.mcap
-  object: circle
+  label: circle
   instance: circle-06
   kind: free-flight
   split: train
@@ -3817,7 +3817,7 @@ flights:
   sha256: ae2badec3ba3d04ebc83b6bd8441d8840018b6ca99e1570ad78faeca5bc80c95
 - id: demo-circle-07-free0
   path: free/demo-circle-07-free0.mcap
-  object: circle
+  label: circle
   instance: circle-07
   kind: free-flight
   split: train
@@ -3854,7 +3854,7 @@ flights:
   sha256: 5dfcc4dfdcbb780b59dcca2d6a7083fe1edddd24a820bbaea25912af04441795
 - id: demo-circle-08-free0
   path: free/demo-circle-08-free0.mcap
-  object: circle
+  label: circle
   instance: circle-08
   kind: free-flight
   split: train
@@ -3891,7 +3891,7 @@ flights:
   sha256: 4341d185d51ac683fbd6d956074ac0a88a13a34e00072a72fdae3b3f0732f599
 - id: demo-circle-09-free0
   path: free/demo-circle-09-free0.mcap
-  object: circle
+  label: circle
   instance: circle-09
   kind: free-flight
   split: train
@@ -3928,7 +3928,7 @@ flights:
   sha256: 0f735ff8f4bc23892ffaf1c07db42183bf255a75515f1c6138e8755808d84644
 - id: demo-circle-10-free0
   path: free/demo-circle-10-free0.mcap
-  object: circle
+  label: circle
   instance: circle-10
   kind: free-flight
   split: train
@@ -3965,7 +3965,7 @@ flights:
   sha256: 1963f1aa300f7eb41c6540e2993f0895d715d49be7d7ce64a94e0cda45645954
 - id: demo-circle-11-free0
   path: free/demo-circle-11-free0.mcap
-  object: circle
+  label: circle
   instance: circle-11
   kind: free-flight
   split: train
@@ -4002,7 +4002,7 @@ flights:
   sha256: 77ae806561b947c2e0a55dc5d69767186a57c61735ddd970c38e2a2395e653c9
 - id: demo-circle-12-free0
   path: free/demo-circle-12-free0.mcap
-  object: circle
+  label: circle
   instance: circle-12
   kind: free-flight
   split: train
@@ -4039,7 +4039,7 @@ flights:
   sha256: 4196df53918d89b951cad4d52a951fbefcf35a42c458f8794b7b41d18d6b5fa3
 - id: demo-circle-13-free0
   path: free/demo-circle-13-free0.mcap
-  object: circle
+  label: circle
   instance: circle-13
   kind: free-flight
   split: train
@@ -4076,7 +4076,7 @@ flights:
   sha256: 8afd89c232d06559c79062f6db7a479c4dada90edac3f69aab8efd5c553de5d5
 - id: demo-circle-14-free0
   path: free/demo-circle-14-free0.mcap
-  object: circle
+  label: circle
   instance: circle-14
   kind: free-flight
   split: train
@@ -4113,7 +4113,7 @@ flights:
   sha256: 96cbb1e1729312f9224ef03cd025f6feb1794ca1dae174ec085114732fcb3300
 - id: demo-circle-15-free0
   path: free/demo-circle-15-free0.mcap
-  object: circle
+  label: circle
   instance: circle-15
   kind: free-flight
   split: train
@@ -4150,7 +4150,7 @@ flights:
   sha256: 2515401f7945dc0bb41dbd6703a42ae9cdd52015c1e949bac44a65dcd02a2c38
 - id: demo-circle-16-free0
   path: free/demo-circle-16-free0.mcap
-  object: circle
+  label: circle
   instance: circle-16
   kind: free-flight
   split: train
@@ -4187,7 +4187,7 @@ flights:
   sha256: 3c5d703946bcb7d7a5ba63a849158c2f83d80c3a03eb8923df8bb4e882cbe03e
 - id: demo-circle-17-free0
   path: free/demo-circle-17-free0.mcap
-  object: circle
+  label: circle
   instance: circle-17
   kind: free-flight
   split: train
@@ -4224,7 +4224,7 @@ flights:
   sha256: 5e8def63f23303559921f430285e41f5edfb291a8793367d2c7c98a8273ee4bf
 - id: demo-circle-18-free0
   path: free/demo-circle-18-free0.mcap
-  object: circle
+  label: circle
   instance: circle-18
   kind: free-flight
   split: train
@@ -4261,7 +4261,7 @@ flights:
   sha256: 8306a98d4b374f8448dd8540fc7481dbb7884508f0095725fa8f38654626d830
 - id: demo-circle-19-free0
   path: free/demo-circle-19-free0.mcap
-  object: circle
+  label: circle
   instance: circle-19
   kind: free-flight
   split: train
@@ -4298,7 +4298,7 @@ flights:
   sha256: 7e0a03f8de5b6878b2374c7cb8182807b17d95f7e1ae7ac819a092423620e105
 - id: demo-circle-20-free0
   path: free/demo-circle-20-free0.mcap
-  object: circle
+  label: circle
   instance: circle-20
   kind: free-flight
   split: train
@@ -4335,7 +4335,7 @@ flights:
   sha256: f156bc8e0d1d8b2345ad50b306996704b03e975fd0ef25b7410e74d09147ba78
 - id: demo-circle-21-free0
   path: free/demo-circle-21-free0.mcap
-  object: circle
+  label: circle
   instance: circle-21
   kind: free-flight
   split: train
@@ -4372,7 +4372,7 @@ flights:
   sha256: 57ab6d34637c5b3059472415ea520d622fb893ded1b86d30b09db0dd28facb85
 - id: demo-circle-22-free0
   path: free/demo-circle-22-free0.mcap
-  object: circle
+  label: circle
   instance: circle-22
   kind: free-flight
   split: train
@@ -4409,7 +4409,7 @@ flights:
   sha256: afa0da93231332215a7dd8d543caecb7dbb2c625d02abb4e1161658163798548
 - id: demo-circle-23-free0
   path: free/demo-circle-23-free0.mcap
-  object: circle
+  label: circle
   instance: circle-23
   kind: free-flight
   split: train
@@ -4446,7 +4446,7 @@ flights:
   sha256: d908724752d8a54c1ec08c7f81d5b00fba78c49c6502ea37ce385a6665594f06
 - id: demo-circle-24-free0
   path: free/demo-circle-24-free0.mcap
-  object: circle
+  label: circle
   instance: circle-24
   kind: free-flight
   split: train
@@ -4483,7 +4483,7 @@ flights:
   sha256: 8e48ef983012d015e3462baf9dc00e887527a07dcc895cad4274050dfc032993
 - id: demo-circle-25-free0
   path: free/demo-circle-25-free0.mcap
-  object: circle
+  label: circle
   instance: circle-25
   kind: free-flight
   split: train
@@ -4520,7 +4520,7 @@ flights:
   sha256: 2ec42550f27fbb537f0c9e10300f5e3f708e8655ed1c571bb0f054cffdfe242b
 - id: demo-circle-26-free0
   path: free/demo-circle-26-free0.mcap
-  object: circle
+  label: circle
   instance: circle-26
   kind: free-flight
   split: train
@@ -4557,7 +4557,7 @@ flights:
   sha256: 7cb905c1ffa119ec23f12515f1fab309b36f1a63c4244e01535afede902c242a
 - id: demo-circle-27-free0
   path: free/demo-circle-27-free0.mcap
-  object: circle
+  label: circle
   instance: circle-27
   kind: free-flight
   split: train
@@ -4594,7 +4594,7 @@ flights:
   sha256: ce082c298d70cd122e904c76f6a3f1f5db141d3fef199babb4d1fe52f90b84bc
 - id: demo-circle-28-free0
   path: free/demo-circle-28-free0.mcap
-  object: circle
+  label: circle
   instance: circle-28
   kind: free-flight
   split: train
@@ -4631,7 +4631,7 @@ flights:
   sha256: 69c73af50881965489b01ad750f622ecd6c72689f5c175badd66b848fb73453c
 - id: demo-circle-29-free0
   path: free/demo-circle-29-free0.mcap
-  object: circle
+  label: circle
   instance: circle-29
   kind: free-flight
   split: train
@@ -4668,7 +4668,7 @@ flights:
   sha256: a3c6015db4134fd1e995b325307c855b5a4e4ce352d173bb270da05ee36cd1ad
 - id: demo-circle-30-free0
   path: free/demo-circle-30-free0.mcap
-  object: circle
+  label: circle
   instance: circle-30
   kind: free-flight
   split: train
@@ -4705,7 +4705,7 @@ flights:
   sha256: 279deaa07ba231ca5f892f972be13d829fa53227adfce8ed7e022a0ad71a25b4
 - id: demo-circle-31-free0
   path: free/demo-circle-31-free0.mcap
-  object: circle
+  label: circle
   instance: circle-31
   kind: free-flight
   split: train
@@ -4742,7 +4742,7 @@ flights:
   sha256: 951b292543d68208fe157b60c36f1238b4eb2b40995c832e8284225f5fb27ef8
 - id: demo-circle-32-free0
   path: free/demo-circle-32-free0.mcap
-  object: circle
+  label: circle
   instance: circle-32
   kind: free-flight
   split: train
@@ -4779,7 +4779,7 @@ flights:
   sha256: e1cd0e47034fbc52de8aa857010217b292a222e299a5d6463b1ccacb57d2b319
 - id: demo-circle-33-free0
   path: free/demo-circle-33-free0.mcap
-  object: circle
+  label: circle
   instance: circle-33
   kind: free-flight
   split: train
@@ -4816,7 +4816,7 @@ flights:
   sha256: f9bf8b57a56c93a00c3cf3aeaf35705178129a1d569c080cacf6c5960f5bb07e
 - id: demo-circle-34-free0
   path: free/demo-circle-34-free0.mcap
-  object: circle
+  label: circle
   instance: circle-34
   kind: free-flight
   split: train
@@ -4853,7 +4853,7 @@ flights:
   sha256: 3c46468e0e93bf7bebf3a507a4df5a4e341324332f1eb952022b924b84418e47
 - id: demo-circle-35-free0
   path: free/demo-circle-35-free0.mcap
-  object: circle
+  label: circle
   instance: circle-35
   kind: free-flight
   split: train
@@ -4890,7 +4890,7 @@ flights:
   sha256: d2755870ca2884d15b8683d452a80f4ee6f37c5d02bc379411fc4dc2abc30268
 - id: demo-circle-36-free0
   path: free/demo-circle-36-free0.mcap
-  object: circle
+  label: circle
   instance: circle-36
   kind: free-flight
   split: train
@@ -4927,7 +4927,7 @@ flights:
   sha256: a88a475fda66a7f27984a2b6ae08ba51fb058f153839d71ee86b1d6c5eb3e85d
 - id: demo-circle-37-free0
   path: free/demo-circle-37-free0.mcap
-  object: circle
+  label: circle
   instance: circle-37
   kind: free-flight
   split: train
@@ -4964,7 +4964,7 @@ flights:
   sha256: 5110f74bff0c4496d7dc50bdbb5cc0236d34058630dc8c742a26537ba75a7982
 - id: demo-circle-38-free0
   path: free/demo-circle-38-free0.mcap
-  object: circle
+  label: circle
   instance: circle-38
   kind: free-flight
   split: train
@@ -5001,7 +5001,7 @@ flights:
   sha256: a6add19f40ba26cd87646af02fb255f008cb53ea98c2cd5a6ca32be66865f86f
 - id: demo-circle-39-free0
   path: free/demo-circle-39-free0.mcap
-  object: circle
+  label: circle
   instance: circle-39
   kind: free-flight
   split: train
@@ -5038,7 +5038,7 @@ flights:
   sha256: ecb52b7f2bdc07ed6034c4c623bcce58e61ad95430b698c0a5bda5ea78af390c
 - id: demo-circle-40-free0
   path: free/demo-circle-40-free0.mcap
-  object: circle
+  label: circle
   instance: circle-40
   kind: free-flight
   split: val
@@ -5075,7 +5075,7 @@ flights:
   sha256: c73990a5c14fe2d4e19436e0c7de8bf0d2be764097e7bb8b66c7dcfe46e3a48b
 - id: demo-circle-41-free0
   path: free/demo-circle-41-free0.mcap
-  object: circle
+  label: circle
   instance: circle-41
   kind: free-flight
   split: val
@@ -5112,7 +5112,7 @@ flights:
   sha256: bcb2ccbd743041a586b9c501d92fe6863e0ca16d44e8d87967391c033c917e4e
 - id: demo-circle-42-free0
   path: free/demo-circle-42-free0.mcap
-  object: circle
+  label: circle
   instance: circle-42
   kind: free-flight
   split: val
@@ -5149,7 +5149,7 @@ flights:
   sha256: ee7daacd73e43242510bda69aa5205bd9063a39a096dddafd026531f47365fca
 - id: demo-circle-43-free0
   path: free/demo-circle-43-free0.mcap
-  object: circle
+  label: circle
   instance: circle-43
   kind: free-flight
   split: test
@@ -5186,7 +5186,7 @@ flights:
   sha256: 418270938f55c546ebc05c2006ee36fabddaaae7bbdd6e207bdc93720ad288f7
 - id: demo-circle-44-free0
   path: free/demo-circle-44-free0.mcap
-  object: circle
+  label: circle
   instance: circle-44
   kind: free-flight
   split: test
@@ -5223,7 +5223,7 @@ flights:
   sha256: 9757d8a7c6eadc504b07102e743a64c0027da84351670b16da97d979e29b495e
 - id: demo-circle-45-free0
   path: free/demo-circle-45-free0.mcap
-  object: circle
+  label: circle
   instance: circle-45
   kind: free-flight
   split: test
@@ -5260,7 +5260,7 @@ flights:
   sha256: 451081904539554a4c50e11735d65c91eb54c4c1cccee0729652d9765ae4802c
 - id: demo-circle-46-free0
   path: free/demo-circle-46-free0.mcap
-  object: circle
+  label: circle
   instance: circle-46
   kind: free-flight
   split: test
@@ -5297,7 +5297,7 @@ flights:
   sha256: 86ba32c36a388a9239b8175f15ecbf0812faf09aa43591299c0c1c9f5ed44ee8
 - id: demo-circle-47-free0
   path: free/demo-circle-47-free0.mcap
-  object: circle
+  label: circle
   instance: circle-47
   kind: free-flight
   split: test
@@ -5334,7 +5334,7 @@ flights:
   sha256: ba55c0d6324c21ea1306b0338b311be6cf94df65efa5096bc77a3810c222d50f
 - id: demo-rectangle-00-free0
   path: free/demo-rectangle-00-free0.mcap
-  object: rectangle
+  label: rectangle
   instance: rectangle-00
   kind: free-flight
   split: train
@@ -5371,7 +5371,7 @@ flights:
   sha256: 128c25dd3d10f4812cb4e3eefeecfd61280eb57f38e494b805dbcbddf0d1d84b
 - id: demo-rectangle-01-free0
   path: free/demo-rectangle-01-free0.mcap
-  object: rectangle
+  label: rectangle
   instance: rectangle-01
   kind: free-flight
   split: train
@@ -5408,7 +5408,7 @@ flights:
   sha256: e72d8b798c29b6e12cfab71f0ba08a4091934cc741cbd96c930f72585c74c8a1
 - id: demo-rectangle-02-free0
   path: free/demo-rectangle-02-free0.mcap
-  object: rectangle
+  label: rectangle
   instance: rectangle-02
   kind: free-flight
   split: train
@@ -5445,7 +5445,7 @@ flights:
   sha256: 27d7ad2f047df7f3ac7b17085f81b3e72528c3eb6ecb76e4bd8f17cd1eb579e8
 - id: demo-rectangle-03-free0
   path: free/demo-rectangle-03-free0.mcap
-  object: rectangle
+  label: rectangle
   instance: rectangle-03
   kind: free-flight
   split: train
@@ -5482,7 +5482,7 @@ flights:
   sha256: 5cf644e01053f0d3e9f7cb8b6295dbcf1f13734e213be683e838aadb918ca72e
 - id: demo-rectangle-04-free0
   path: free/demo-rectangle-04-free0.mcap
-  object: rectangle
+  label: rectangle
   instance: rectangle-04
   kind: free-flight
   split: train
@@ -5519,7 +5519,7 @@ flights:
   sha256: 4c73637d35e0b2afba5683fabba52bb60e1a1324da092932871dd736aeff99df
 - id: demo-rectangle-05-free0
   path: free/demo-rectangle-05-free0.mcap
-  object: rectangle
+  label: rectangle
   instance: rectangle-05
   kind: free-flight
   split: train
@@ -5556,7 +5556,7 @@ flights:
   sha256: 10c1b269b18ecb0ae2e291177fa67a8679f09c34ef269cf066e84ec9a9b69b10
 - id: demo-rectangle-06-free0
   path: free/demo-rectangle-06-free0.mcap
-  object: rectangle
+  label: rectangle
   instance: rectangle-06
   kind: free-flight
   split: train
@@ -5593,7 +5593,7 @@ flights:
   sha256: 1defcd9a15796820e8cae9d13feb1e707172db09fe2332d1cae10b6d57f73b09
 - id: demo-rectangle-07-free0
   path: free/demo-rectangle-07-free0.mcap
-  object: rectangle
+  label: rectangle
   instance: rectangle-07
   kind: free-flight
   split: train
@@ -5630,7 +5630,7 @@ flights:
   sha256: d7130dd2361856cad72f4d19144709e6189d4213a0919fdb5dd29c0ea7218101
 - id: demo-rectangle-08-free0
   path: free/demo-rectangle-08-free0.mcap
-  object: rectangle
+  label: rectangle
   instance: rectangle-08
   kind: free-flight
   split: train
@@ -5667,7 +5667,7 @@ flights:
   sha256: ce16009f4054f04473beaed0aa34e13c3cb21c34175de626c4b17348f8b46663
 - id: demo-rectangle-09-free0
   path: free/demo-rectangle-09-free0.mcap
-  object: rectangle
+  label: rectangle
   instance: rectangle-09
   kind: free-flight
   split: train
@@ -5704,7 +5704,7 @@ flights:
   sha256: 7043c4438f2de080a6bed2737560d12134543457213bb530f2f8d011fca60443
 - id: demo-rectangle-10-free0
   path: free/demo-rectangle-10-free0.mcap
-  object: rectangle
+  label: rectangle
   instance: rectangle-10
   kind: free-flight
   split: train
@@ -5741,7 +5741,7 @@ flights:
   sha256: aaf66453d6583d98532d6f192254e9c7c73bcb393d390f8be46af556a0099da7
 - id: demo-rectangle-11-free0
   path: free/demo-rectangle-11-free0.mcap
-  object: rectangle
+  label: rectangle
   instance: rectangle-11
   kind: free-flight
   split: train
@@ -5778,7 +5778,7 @@ flights:
   sha256: 1b2df7836c51b81868f40bbec442533aa45983325e27765206eaa2816bba5110
 - id: demo-rectangle-12-free0
   path: free/demo-rectangle-12-free0.mcap
-  object: rectangle
+  label: rectangle
   instance: rectangle-12
   kind: free-flight
   split: train
@@ -5815,7 +5815,7 @@ flights:
   sha256: 27d76b62e20496dd4b40055dde6558c766c9b9c1bc52bef65b23540537f53472
 - id: demo-rectangle-13-free0
   path: free/demo-rectangle-13-free0.mcap
-  object: rectangle
+  label: rectangle
   instance: rectangle-13
   kind: free-flight
   split: train
@@ -5852,7 +5852,7 @@ flights:
   sha256: f94fea28e1d3c9916c6eac716ce2dc292b8c7cbe6d697ed9263ae5ecc9e58952
 - id: demo-rectangle-14-free0
   path: free/demo-rectangle-14-free0.mcap
-  object: rectangle
+  label: rectangle
   instance: rectangle-14
   kind: free-flight
   split: train
@@ -5889,7 +5889,7 @@ flights:
   sha256: 7d68b6b561f88cb8f1ad5506ddd08adb418d849de79b623cb855cc38f4e54c2f
 - id: demo-rectangle-15-free0
   path: free/demo-rectangle-15-free0.mcap
-  object: rectangle
+  label: rectangle
   instance: rectangle-15
   kind: free-flight
   split: train
@@ -5926,7 +5926,7 @@ flights:
   sha256: da94b66f1bd2026da4dc77cb8fae100afe6923d50a42b21c5d44231be6a8d31b
 - id: demo-rectangle-16-free0
   path: free/demo-rectangle-16-free0.mcap
-  object: rectangle
+  label: rectangle
   instance: rectangle-16
   kind: free-flight
   split: train
@@ -5963,7 +5963,7 @@ flights:
   sha256: 32dbbc1f8b9877209335eae0298a4845d0811b0760ac4fe1238f7942407bb1f7
 - id: demo-rectangle-17-free0
   path: free/demo-rectangle-17-free0.mcap
-  object: rectangle
+  label: rectangle
   instance: rectangle-17
   kind: free-flight
   split: train
@@ -6000,7 +6000,7 @@ flights:
   sha256: 98da56167235d60791757043778a7f3550c50358651c8bb0857cf58726a617d2
 - id: demo-rectangle-18-free0
   path: free/demo-rectangle-18-free0.mcap
-  object: rectangle
+  label: rectangle
   instance: rectangle-18
   kind: free-flight
   split: train
@@ -6037,7 +6037,7 @@ flights:
   sha256: 27bdc4ecc71aee97e09713a39013fef1ec7ee03b8d7da0d80b66891e946f2e6c
 - id: demo-rectangle-19-free0
   path: free/demo-rectangle-19-free0.mcap
-  object: rectangle
+  label: rectangle
   instance: rectangle-19
   kind: free-flight
   split: train
@@ -6074,7 +6074,7 @@ flights:
   sha256: c1191f0e89d4b7d5fdd0c77f4c53cb4eec47bb7651c7e610e9389161e5ba71e4
 - id: demo-rectangle-20-free0
   path: free/demo-rectangle-20-free0.mcap
-  object: rectangle
+  label: rectangle
   instance: rectangle-20
   kind: free-flight
   split: train
@@ -6111,7 +6111,7 @@ flights:
   sha256: e1a03b0f84fb2634585d1954bcafec3d6f6a6f8e1a61f4a045c79909b5cc1b1f
 - id: demo-rectangle-21-free0
   path: free/demo-rectangle-21-free0.mcap
-  object: rectangle
+  label: rectangle
   instance: rectangle-21
   kind: free-flight
   split: train
@@ -6148,7 +6148,7 @@ flights:
   sha256: 38f0aa7269b97981c98a5a09491c75056a21ddff2fbec071980d4f4274a4b645
 - id: demo-rectangle-22-free0
   path: free/demo-rectangle-22-free0.mcap
-  object: rectangle
+  label: rectangle
   instance: rectangle-22
   kind: free-flight
   split: train
@@ -6185,7 +6185,7 @@ flights:
   sha256: 82a682133fa2676b8dd15037d8952cdc4991feb1bdb8e1da08882c48de8a5642
 - id: demo-rectangle-23-free0
   path: free/demo-rectangle-23-free0.mcap
-  object: rectangle
+  label: rectangle
   instance: rectangle-23
   kind: free-flight
   split: train
@@ -6222,7 +6222,7 @@ flights:
   sha256: faf7d890b00d4834c314c2b75dda90cf84090b5ee59fe7c9306d7bbc15f22349
 - id: demo-rectangle-24-free0
   path: free/demo-rectangle-24-free0.mcap
-  object: rectangle
+  label: rectangle
   instance: rectangle-24
   kind: free-flight
   split: train
@@ -6259,7 +6259,7 @@ flights:
   sha256: dc42882088ae45127fa6a83e839ab83b1495295dc34fcbf3e07a072d95fb308c
 - id: demo-rectangle-25-free0
   path: free/demo-rectangle-25-free0.mcap
-  object: rectangle
+  label: rectangle
   instance: rectangle-25
   kind: free-flight
   split: train
@@ -6296,7 +6296,7 @@ flights:
   sha256: 9a9679c7fcb945e9b450601909209f69139336f1fb1aade2ce789f533724c4a5
 - id: demo-rectangle-26-free0
   path: free/demo-rectangle-26-free0.mcap
-  object: rectangle
+  label: rectangle
   instance: rectangle-26
   kind: free-flight
   split: train
@@ -6333,7 +6333,7 @@ flights:
   sha256: aec34cec8c5a81f2ae01e13f23e045ee50845b3e0685199edfd3ef3f7d627ceb
 - id: demo-rectangle-27-free0
   path: free/demo-rectangle-27-free0.mcap
-  object: rectangle
+  label: rectangle
   instance: rectangle-27
   kind: free-flight
   split: train
@@ -6370,7 +6370,7 @@ flights:
   sha256: b3a5be8ddcee4032de0864c91ec3e37f5d9835869b9d952f8459043351b23706
 - id: demo-rectangle-28-free0
   path: free/demo-rectangle-28-free0.mcap
-  object: rectangle
+  label: rectangle
   instance: rectangle-28
   kind: free-flight
   split: train
@@ -6407,7 +6407,7 @@ flights:
   sha256: 225593cc203890de4bac3a93c79ddd32398006262552b0d7581a6931b94a739e
 - id: demo-rectangle-29-free0
   path: free/demo-rectangle-29-free0.mcap
-  object: rectangle
+  label: rectangle
   instance: rectangle-29
   kind: free-flight
   split: train
@@ -6444,7 +6444,7 @@ flights:
   sha256: 1ecd988cb93d1f9663999b62da19b065ed7e29ebff5086c807ffd04fa9b19086
 - id: demo-rectangle-30-free0
   path: free/demo-rectangle-30-free0.mcap
-  object: rectangle
+  label: rectangle
   instance: rectangle-30
   kind: free-flight
   split: train
@@ -6481,7 +6481,7 @@ flights:
   sha256: 399bc8fd48e5defcf39857e8587007b286412d402826b37b0685cb30c6d6342f
 - id: demo-rectangle-31-free0
   path: free/demo-rectangle-31-free0.mcap
-  object: rectangle
+  label: rectangle
   instance: rectangle-31
   kind: free-flight
   split: train
@@ -6518,7 +6518,7 @@ flights:
   sha256: ea521fe711e0d69ad7da16efad71a06212c25f7068f62d73448b1da8085b79a1
 - id: demo-rectangle-32-free0
   path: free/demo-rectangle-32-free0.mcap
-  object: rectangle
+  label: rectangle
   instance: rectangle-32
   kind: free-flight
   split: train
@@ -6555,7 +6555,7 @@ flights:
   sha256: aea34cb849ec605dc302ac0756712a03c9605abba1151e4827b67f89342b35dc
 - id: demo-rectangle-33-free0
   path: free/demo-rectangle-33-free0.mcap
-  object: rectangle
+  label: rectangle
   instance: rectangle-33
   kind: free-flight
   split: train
@@ -6592,7 +6592,7 @@ flights:
   sha256: de4714dc96458d4326f534d971187a3f4b27991f035adbfdcf49588b067a6f35
 - id: demo-rectangle-34-free0
   path: free/demo-rectangle-34-free0.mcap
-  object: rectangle
+  label: rectangle
   instance: rectangle-34
   kind: free-flight
   split: train
@@ -6629,7 +6629,7 @@ flights:
   sha256: faa18613a6de8bac774ce66c8bd10761cfa6114b0257e9eaaa66805a220069ad
 - id: demo-rectangle-35-free0
   path: free/demo-rectangle-35-free0.mcap
-  object: rectangle
+  label: rectangle
   instance: rectangle-35
   kind: free-flight
   split: train
@@ -6666,7 +6666,7 @@ flights:
   sha256: ed15a2648d5043834addc39a2c3261912a848bc6bd9f570b6dcd0f9c028335fe
 - id: demo-rectangle-36-free0
   path: free/demo-rectangle-36-free0.mcap
-  object: rectangle
+  label: rectangle
   instance: rectangle-36
   kind: free-flight
   split: train
@@ -6703,7 +6703,7 @@ flights:
   sha256: 76d24451c2aa1b7954b295e3e4a688a38f2f2543cb6ce8268e615c49581b5f97
 - id: demo-rectangle-37-free0
   path: free/demo-rectangle-37-free0.mcap
-  object: rectangle
+  label: rectangle
   instance: rectangle-37
   kind: free-flight
   split: train
@@ -6740,7 +6740,7 @@ flights:
   sha256: 653a5ce7817c84c902de9e7e9432e10a130f9a5f9c417c15e86e2e0b84a90a5b
 - id: demo-rectangle-38-free0
   path: free/demo-rectangle-38-free0.mcap
-  object: rectangle
+  label: rectangle
   instance: rectangle-38
   kind: free-flight
   split: train
@@ -6777,7 +6777,7 @@ flights:
   sha256: e6395b40247b79217a80bcaa95b0632ba5832cdeda3651e2f5cfe9fe1fec8de5
 - id: demo-rectangle-39-free0
   path: free/demo-rectangle-39-free0.mcap
-  object: rectangle
+  label: rectangle
   instance: rectangle-39
   kind: free-flight
   split: train
@@ -6814,7 +6814,7 @@ flights:
   sha256: e879fb9b6f921da025b364bb5064f0726a451700c3c9dc2077ae484290ac9ec2
 - id: demo-rectangle-40-free0
   path: free/demo-rectangle-40-free0.mcap
-  object: rectangle
+  label: rectangle
   instance: rectangle-40
   kind: free-flight
   split: val
@@ -6851,7 +6851,7 @@ flights:
   sha256: 18ba27a8419a66cedd39447f895bd0be7138cd00a3c33feacd1489db842975f8
 - id: demo-rectangle-41-free0
   path: free/demo-rectangle-41-free0.mcap
-  object: rectangle
+  label: rectangle
   instance: rectangle-41
   kind: free-flight
   split: val
@@ -6888,7 +6888,7 @@ flights:
   sha256: 257a4f4fe79d8c313763bcec8fdad37c45369faaebc44c45b4ce187f787b5079
 - id: demo-rectangle-42-free0
   path: free/demo-rectangle-42-free0.mcap
-  object: rectangle
+  label: rectangle
   instance: rectangle-42
   kind: free-flight
   split: val
@@ -6925,7 +6925,7 @@ flights:
   sha256: f680e049120b0f1d19f902fb4410fbd8e93e05c64ab1dae0f8612242025ed835
 - id: demo-rectangle-43-free0
   path: free/demo-rectangle-43-free0.mcap
-  object: rectangle
+  label: rectangle
   instance: rectangle-43
   kind: free-flight
   split: test
@@ -6962,7 +6962,7 @@ flights:
   sha256: dd56a7188ee77a0dd698c0853c555492c43071222fa0e23b488382e9a1702118
 - id: demo-rectangle-44-free0
   path: free/demo-rectangle-44-free0.mcap
-  object: rectangle
+  label: rectangle
   instance: rectangle-44
   kind: free-flight
   split: test
@@ -6999,7 +6999,7 @@ flights:
   sha256: 5dea3a54c2e0019aa24a2c84f08a56094982bfb9d6e079571d9b9f6ebbd3478f
 - id: demo-rectangle-45-free0
   path: free/demo-rectangle-45-free0.mcap
-  object: rectangle
+  label: rectangle
   instance: rectangle-45
   kind: free-flight
   split: test
@@ -7036,7 +7036,7 @@ flights:
   sha256: e274f7ec59482991af35ff71292550d172bd9b69da959b430a2eb05363a5fd39
 - id: demo-rectangle-46-free0
   path: free/demo-rectangle-46-free0.mcap
-  object: rectangle
+  label: rectangle
   instance: rectangle-46
   kind: free-flight
   split: test
@@ -7073,7 +7073,7 @@ flights:
   sha256: 8b2abb9e0136611d141854d740e0b2dea9b09b84a8c4aa0dc68af28dca7eed22
 - id: demo-rectangle-47-free0
   path: free/demo-rectangle-47-free0.mcap
-  object: rectangle
+  label: rectangle
   instance: rectangle-47
   kind: free-flight
   split: test
@@ -7110,7 +7110,7 @@ flights:
   sha256: 477980c390d1f9480c9771fb5ab56a5a024f71bd649068228fd760f18cdb61e7
 - id: demo-mug-00-free0
   path: free/demo-mug-00-free0.mcap
-  object: mug
+  label: mug
   instance: mug-00
   kind: free-flight
   split: train
@@ -7147,7 +7147,7 @@ flights:
   sha256: 987b198ad69191f36ff1d5242c9691b1910f155db62bf3d45adfcc28d2dd8332
 - id: demo-mug-01-free0
   path: free/demo-mug-01-free0.mcap
-  object: mug
+  label: mug
   instance: mug-01
   kind: free-flight
   split: train
@@ -7184,7 +7184,7 @@ flights:
   sha256: 156405f5fa0cadff8ff0bf44beb1f0defe2b4d4cabe7bd79c18574b7a32a1d5d
 - id: demo-mug-02-free0
   path: free/demo-mug-02-free0.mcap
-  object: mug
+  label: mug
   instance: mug-02
   kind: free-flight
   split: train
@@ -7221,7 +7221,7 @@ flights:
   sha256: de6327d40f69586f07c4a338e75100fdf8cd22918833c4d8daf3cbdbe763befb
 - id: demo-mug-03-free0
   path: free/demo-mug-03-free0.mcap
-  object: mug
+  label: mug
   instance: mug-03
   kind: free-flight
   split: train
@@ -7258,7 +7258,7 @@ flights:
   sha256: 8d16e1f3ac3f924eb77e5f06464575875cb4b8bc2e75fa4d446b02ece4b19c22
 - id: demo-mug-04-free0
   path: free/demo-mug-04-free0.mcap
-  object: mug
+  label: mug
   instance: mug-04
   kind: free-flight
   split: train
@@ -7295,7 +7295,7 @@ flights:
   sha256: c2eec2b951cfe0837720e1ce788ac0fe2764406a6c427075dadf6aa00210ab37
 - id: demo-mug-05-free0
   path: free/demo-mug-05-free0.mcap
-  object: mug
+  label: mug
   instance: mug-05
   kind: free-flight
   split: train
@@ -7332,7 +7332,7 @@ flights:
   sha256: c142a19c2f2643d339f2b70ec9800a404291ccad1d72d664a03ab7f6279e1d5e
 - id: demo-mug-06-free0
   path: free/demo-mug-06-free0.mcap
-  object: mug
+  label: mug
   instance: mug-06
   kind: free-flight
   split: train
@@ -7369,7 +7369,7 @@ flights:
   sha256: 4c31e58b67da37ead3c74373c14ceffd1d672c9354cf0595cf87e37241112cf7
 - id: demo-mug-07-free0
   path: free/demo-mug-07-free0.mcap
-  object: mug
+  label: mug
   instance: mug-07
   kind: free-flight
   split: train
@@ -7406,7 +7406,7 @@ flights:
   sha256: f5d315d86a3f8ee4d8870ae4402ab0836e8b8b46f4f3041806198112bfbc7886
 - id: demo-mug-08-free0
   path: free/demo-mug-08-free0.mcap
-  object: mug
+  label: mug
   instance: mug-08
   kind: free-flight
   split: train
@@ -7443,7 +7443,7 @@ flights:
   sha256: a771b2dcd5733276abb4e37b7546f7d37876f1e342af5e1bd8b697dd397bde95
 - id: demo-mug-09-free0
   path: free/demo-mug-09-free0.mcap
-  object: mug
+  label: mug
   instance: mug-09
   kind: free-flight
   split: train
@@ -7480,7 +7480,7 @@ flights:
   sha256: af4ca0e9bc7b46e58fdaa238df8ecf9db631e3437055f2674c362ea32cb1d180
 - id: demo-mug-10-free0
   path: free/demo-mug-10-free0.mcap
-  object: mug
+  label: mug
   instance: mug-10
   kind: free-flight
   split: train
@@ -7517,7 +7517,7 @@ flights:
   sha256: d9b880fe647c3677dd9c734cf24f3952dd912cc2ac7987b41ff35dab90fb61a1
 - id: demo-mug-11-free0
   path: free/demo-mug-11-free0.mcap
-  object: mug
+  label: mug
   instance: mug-11
   kind: free-flight
   split: train
@@ -7554,7 +7554,7 @@ flights:
   sha256: 44a2ad1f575bd95b52914caa6a98229f09ee8b2e8504ba8c909b9c750c74ff7a
 - id: demo-mug-12-free0
   path: free/demo-mug-12-free0.mcap
-  object: mug
+  label: mug
   instance: mug-12
   kind: free-flight
   split: train
@@ -7591,7 +7591,7 @@ flights:
   sha256: 72f748a4940a86ae3eb04c181224f280655bc450badb71bb59bfe170fed8a773
 - id: demo-mug-13-free0
   path: free/demo-mug-13-free0.mcap
-  object: mug
+  label: mug
   instance: mug-13
   kind: free-flight
   split: train
@@ -7628,7 +7628,7 @@ flights:
   sha256: 7240d3da4e2ed880e48d6ddba641eaf66492436c74e180a0da690a984c45874c
 - id: demo-mug-14-free0
   path: free/demo-mug-14-free0.mcap
-  object: mug
+  label: mug
   instance: mug-14
   kind: free-flight
   split: train
@@ -7665,7 +7665,7 @@ flights:
   sha256: 485d7566528cc516732686289c2f4f61c5752dcb104faf03eb980a247801d9b6
 - id: demo-mug-15-free0
   path: free/demo-mug-15-free0.mcap
-  object: mug
+  label: mug
   instance: mug-15
   kind: free-flight
   split: train
@@ -7702,7 +7702,7 @@ flights:
   sha256: 518a6eb81b6df49319cd442d0a28a0bdaeb0386a0183d60fa9c25832025f7765
 - id: demo-mug-16-free0
   path: free/demo-mug-16-free0.mcap
-  object: mug
+  label: mug
   instance: mug-16
   kind: free-flight
   split: train
@@ -7739,7 +7739,7 @@ flights:
   sha256: 9127e1fd24ea4a04e445c337863fa360d2258124c15b8b463ebc4ce28279fe6e
 - id: demo-mug-17-free0
   path: free/demo-mug-17-free0.mcap
-  object: mug
+  label: mug
   instance: mug-17
   kind: free-flight
   split: train
@@ -7776,7 +7776,7 @@ flights:
   sha256: b424e01ed8eb5473b9e8872f3839f0fd94b9766cf75a3f062bc430918f86a7c6
 - id: demo-mug-18-free0
   path: free/demo-mug-18-free0.mcap
-  object: mug
+  label: mug
   instance: mug-18
   kind: free-flight
   split: train
@@ -7813,7 +7813,7 @@ flights:
   sha256: 2afef60b8395a22d8cfd6d7e29b8cb82b92f62d32ccab6ebdda4bff44500367d
 - id: demo-mug-19-free0
   path: free/demo-mug-19-free0.mcap
-  object: mug
+  label: mug
   instance: mug-19
   kind: free-flight
   split: train
@@ -7850,7 +7850,7 @@ flights:
   sha256: da0c9a518dfef07eff06d908d08eadd31d33543ece184a80742d4f64e91e2891
 - id: demo-mug-20-free0
   path: free/demo-mug-20-free0.mcap
-  object: mug
+  label: mug
   instance: mug-20
   kind: free-flight
   split: train
@@ -7887,7 +7887,7 @@ flights:
   sha256: 4580d59f529353c3f235797db5a84da82a610f7b9d283a6965b43fddae4dcc32
 - id: demo-mug-21-free0
   path: free/demo-mug-21-free0.mcap
-  object: mug
+  label: mug
   instance: mug-21
   kind: free-flight
   split: train
@@ -7924,7 +7924,7 @@ flights:
   sha256: 375a8504518309c410342ad2eda6aa33bd54a7815043226b85567822284b20c9
 - id: demo-mug-22-free0
   path: free/demo-mug-22-free0.mcap
-  object: mug
+  label: mug
   instance: mug-22
   kind: free-flight
   split: train
@@ -7961,7 +7961,7 @@ flights:
   sha256: 6e41c26739bfdfb1e12aec6bf4e48605c27c9b9b2dc9f2a58657ffb25095620b
 - id: demo-mug-23-free0
   path: free/demo-mug-23-free0.mcap
-  object: mug
+  label: mug
   instance: mug-23
   kind: free-flight
   split: train
@@ -7998,7 +7998,7 @@ flights:
   sha256: afa46b5dc3034dd9efb3357b105fdbf79106d3c1da87c8a803b4380d32b7483f
 - id: demo-mug-24-free0
   path: free/demo-mug-24-free0.mcap
-  object: mug
+  label: mug
   instance: mug-24
   kind: free-flight
   split: train
@@ -8035,7 +8035,7 @@ flights:
   sha256: 86d71b22b34f81f37b7c5836ffbf3b31bd3a66efc84eec2514763d77375bc1fc
 - id: demo-mug-25-free0
   path: free/demo-mug-25-free0.mcap
-  object: mug
+  label: mug
   instance: mug-25
   kind: free-flight
   split: train
@@ -8072,7 +8072,7 @@ flights:
   sha256: e698afac960aca6d6c5c4c6163586d4ca6e25cdc91eb17c85137924b5c5fc17f
 - id: demo-mug-26-free0
   path: free/demo-mug-26-free0.mcap
-  object: mug
+  label: mug
   instance: mug-26
   kind: free-flight
   split: train
@@ -8109,7 +8109,7 @@ flights:
   sha256: ed0e19d78c7d90cd65b5755dbdacc4691d03d60c51c75af18bc34b9c365d0b1d
 - id: demo-mug-27-free0
   path: free/demo-mug-27-free0.mcap
-  object: mug
+  label: mug
   instance: mug-27
   kind: free-flight
   split: train
@@ -8146,7 +8146,7 @@ flights:
   sha256: 0446efe26055de29513707e3273325d4afd17f26950cb8ff8d2d75d337c2e813
 - id: demo-mug-28-free0
   path: free/demo-mug-28-free0.mcap
-  object: mug
+  label: mug
   instance: mug-28
   kind: free-flight
   split: train
@@ -8183,7 +8183,7 @@ flights:
   sha256: 8b638bedbbd54e9be5a059a3f9aca7dd793060407dbf9dfcf63200386cc72a93
 - id: demo-mug-29-free0
   path: free/demo-mug-29-free0.mcap
-  object: mug
+  label: mug
   instance: mug-29
   kind: free-flight
   split: train
@@ -8220,7 +8220,7 @@ flights:
   sha256: 1e9d02981e1f5990b08afbbc5ce26572ab1c9764c556ce94484445c346eaafda
 - id: demo-mug-30-free0
   path: free/demo-mug-30-free0.mcap
-  object: mug
+  label: mug
   instance: mug-30
   kind: free-flight
   split: train
@@ -8257,7 +8257,7 @@ flights:
   sha256: 2b8658349fa9e8daa665200894fbb5112dbfaf4577c1bb772521ed4e0172e902
 - id: demo-mug-31-free0
   path: free/demo-mug-31-free0.mcap
-  object: mug
+  label: mug
   instance: mug-31
   kind: free-flight
   split: train
@@ -8294,7 +8294,7 @@ flights:
   sha256: 57abc9221832bdb1310ba4ddf711105d8ed4e5b3eb1fcdaba897a10248e753e6
 - id: demo-mug-32-free0
   path: free/demo-mug-32-free0.mcap
-  object: mug
+  label: mug
   instance: mug-32
   kind: free-flight
   split: train
@@ -8331,7 +8331,7 @@ flights:
   sha256: b6d520cc23eb258f6c17865fd28f406ac43e5ab27705f19bb26c75339a5ca774
 - id: demo-mug-33-free0
   path: free/demo-mug-33-free0.mcap
-  object: mug
+  label: mug
   instance: mug-33
   kind: free-flight
   split: train
@@ -8368,7 +8368,7 @@ flights:
   sha256: decc4f689e0a2712d92b0c1a29a0da806e1d53ae1b4650b9e9adb3ac5be84279
 - id: demo-mug-34-free0
   path: free/demo-mug-34-free0.mcap
-  object: mug
+  label: mug
   instance: mug-34
   kind: free-flight
   split: train
@@ -8405,7 +8405,7 @@ flights:
   sha256: f0b73c9a4a538e140c31ada0467fea5695c2943ab4639305f0a7e0beb62e3ca8
 - id: demo-mug-35-free0
   path: free/demo-mug-35-free0.mcap
-  object: mug
+  label: mug
   instance: mug-35
   kind: free-flight
   split: train
@@ -8442,7 +8442,7 @@ flights:
   sha256: 480bcd1df114d301eded9aea6b2679d6b3c00b51f521a79726f85a558d52348e
 - id: demo-mug-36-free0
   path: free/demo-mug-36-free0.mcap
-  object: mug
+  label: mug
   instance: mug-36
   kind: free-flight
   split: train
@@ -8479,7 +8479,7 @@ flights:
   sha256: 4b87fc4f03517de5f19e80f76a35f8db347a19bc7be3b3fac0c0f9256a4c8eb2
 - id: demo-mug-37-free0
   path: free/demo-mug-37-free0.mcap
-  object: mug
+  label: mug
   instance: mug-37
   kind: free-flight
   split: train
@@ -8516,7 +8516,7 @@ flights:
   sha256: af28620087521e22eb9a9010f95e88179d09a760662737ce86adea787c0d04cd
 - id: demo-mug-38-free0
   path: free/demo-mug-38-free0.mcap
-  object: mug
+  label: mug
   instance: mug-38
   kind: free-flight
   split: train
@@ -8553,7 +8553,7 @@ flights:
   sha256: 234ed07c58cbd01edd360be04257f356bc20521c1603fef36fe1ef9377cb47cd
 - id: demo-mug-39-free0
   path: free/demo-mug-39-free0.mcap
-  object: mug
+  label: mug
   instance: mug-39
   kind: free-flight
   split: train
@@ -8590,7 +8590,7 @@ flights:
   sha256: 987102212fc53dbdccbfd3192f6a27ea8d09a36c7c88f0302d334ec682fcde1b
 - id: demo-mug-40-free0
   path: free/demo-mug-40-free0.mcap
-  object: mug
+  label: mug
   instance: mug-40
   kind: free-flight
   split: val
@@ -8627,7 +8627,7 @@ flights:
   sha256: e084e0da9cfd6fbd598774c8682eb7ad5b1dda351f633a74db70fd9a73a28b9e
 - id: demo-mug-41-free0
   path: free/demo-mug-41-free0.mcap
-  object: mug
+  label: mug
   instance: mug-41
   kind: free-flight
   split: val
@@ -8664,7 +8664,7 @@ flights:
   sha256: 14fd9b0321d95d8e619333394c18a04eedd15fff34ad5952afca83a4043d68c0
 - id: demo-mug-42-free0
   path: free/demo-mug-42-free0.mcap
-  object: mug
+  label: mug
   instance: mug-42
   kind: free-flight
   split: val
@@ -8701,7 +8701,7 @@ flights:
   sha256: f9f0fcd54b1158566cc9990b856c69d8045b4469fa3d6217599679a2707a8212
 - id: demo-mug-43-free0
   path: free/demo-mug-43-free0.mcap
-  object: mug
+  label: mug
   instance: mug-43
   kind: free-flight
   split: test
@@ -8738,7 +8738,7 @@ flights:
   sha256: 59cee230860f286501282877d448e8f1e68f97d6dd38ad791d67e1aa2d0b6ddf
 - id: demo-mug-44-free0
   path: free/demo-mug-44-free0.mcap
-  object: mug
+  label: mug
   instance: mug-44
   kind: free-flight
   split: test
@@ -8775,7 +8775,7 @@ flights:
   sha256: ac1f5122bb099f184d839a90497536fcaea9e7d1a66b7b7c6796b9fd41aa2458
 - id: demo-mug-45-free0
   path: free/demo-mug-45-free0.mcap
-  object: mug
+  label: mug
   instance: mug-45
   kind: free-flight
   split: test
@@ -8812,7 +8812,7 @@ flights:
   sha256: 8310bf1e042d61e98eeab3d1ca86455eedce28ded331f250f22cf965b6ee32a8
 - id: demo-mug-46-free0
   path: free/demo-mug-46-free0.mcap
-  object: mug
+  label: mug
   instance: mug-46
   kind: free-flight
   split: test
@@ -8849,7 +8849,7 @@ flights:
   sha256: b139576bb508d90c3a6ddc4019ae533a024d506ae0245e1a00bc399308ab8de0
 - id: demo-mug-47-free0
   path: free/demo-mug-47-free0.mcap
-  object: mug
+  label: mug
   instance: mug-47
   kind: free-flight
   split: test
@@ -8886,7 +8886,7 @@ flights:
   sha256: a32fdef0d6aa2a3d9c05b6bb5b5eab47a91d3f368c62753df6272c9763231234
 - id: demo-pen-43-grid0
   path: grid/demo-pen-43-grid0.mcap
-  object: pen
+  label: pen
   instance: pen-43
   kind: grid-scan
   split: test
@@ -8921,7 +8921,7 @@ flights:
   sha256: f342bf07f83e43b9601e35780b0c6e619c3763560e8a14b4bdad67fcf8ca59ae
 - id: demo-pen-44-grid0
   path: grid/demo-pen-44-grid0.mcap
-  object: pen
+  label: pen
   instance: pen-44
   kind: grid-scan
   split: test
@@ -8956,7 +8956,7 @@ flights:
   sha256: 850ef57c6525faeb4125133f533bfe066797f9661a2f14eed15400f5e2e5ecfc
 - id: demo-pen-45-grid0
   path: grid/demo-pen-45-grid0.mcap
-  object: pen
+  label: pen
   instance: pen-45
   kind: grid-scan
   split: test
@@ -8991,7 +8991,7 @@ flights:
   sha256: 2f56a154c47466000941f3c4c695adf8c88a2b539ce9f38c8fe126b2376c2293
 - id: demo-pen-46-grid0
   path: grid/demo-pen-46-grid0.mcap
-  object: pen
+  label: pen
   instance: pen-46
   kind: grid-scan
   split: test
@@ -9026,7 +9026,7 @@ flights:
   sha256: 7ff06799d6d74c7d16bea89364578ab5fd83a2ee51fa00a0814c68a736ddba74
 - id: demo-pen-47-grid0
   path: grid/demo-pen-47-grid0.mcap
-  object: pen
+  label: pen
   instance: pen-47
   kind: grid-scan
   split: test
@@ -9061,7 +9061,7 @@ flights:
   sha256: 6234d70365ae84ae8cb2e7f2f4fd786ff255211aeca968eb3e39b99f12db4774
 - id: demo-box-43-grid0
   path: grid/demo-box-43-grid0.mcap
-  object: box
+  label: box
   instance: box-43
   kind: grid-scan
   split: test
@@ -9096,7 +9096,7 @@ flights:
   sha256: de1f100497cc99414dde23f2e79cc9cf24bfd3a02aa587d58f2a9610e1d1c8d6
 - id: demo-box-44-grid0
   path: grid/demo-box-44-grid0.mcap
-  object: box
+  label: box
   instance: box-44
   kind: grid-scan
   split: test
@@ -9131,7 +9131,7 @@ flights:
   sha256: c3599fe2cd1db329051c6d8b51d6eba88e136361e9c7218017ba243dfe8aa3d4
 - id: demo-box-45-grid0
   path: grid/demo-box-45-grid0.mcap
-  object: box
+  label: box
   instance: box-45
   kind: grid-scan
   split: test
@@ -9166,7 +9166,7 @@ flights:
   sha256: bd1d6953bb1cef9fa0dffbd6e048befd351d510ca2e2309d354079627664aa41
 - id: demo-box-46-grid0
   path: grid/demo-box-46-grid0.mcap
-  object: box
+  label: box
   instance: box-46
   kind: grid-scan
   split: test
@@ -9201,7 +9201,7 @@ flights:
   sha256: 622db7af6ff6ed2b011b278e0eea0c72764dc43b194e6693407698bfb008b46d
 - id: demo-box-47-grid0
   path: grid/demo-box-47-grid0.mcap
-  object: box
+  label: box
   instance: box-47
   kind: grid-scan
   split: test
@@ -9236,7 +9236,7 @@ flights:
   sha256: 85d257e36dfe5ae53cf88dc627c2047207f7c16a3e4061bfc5a0d531080abd1b
 - id: demo-circle-43-grid0
   path: grid/demo-circle-43-grid0.mcap
-  object: circle
+  label: circle
   instance: circle-43
   kind: grid-scan
   split: test
@@ -9271,7 +9271,7 @@ flights:
   sha256: 21c086ed9af50516c8e7aaae52b30cb38dfa7a4c931aae3f4e0f64eea11e69bb
 - id: demo-circle-44-grid0
   path: grid/demo-circle-44-grid0.mcap
-  object: circle
+  label: circle
   instance: circle-44
   kind: grid-scan
   split: test
@@ -9306,7 +9306,7 @@ flights:
   sha256: 4fdb5f11a3f5211e8001827b46add95e8983c3aac2a9c3a7cef1967aacf98965
 - id: demo-circle-45-grid0
   path: grid/demo-circle-45-grid0.mcap
-  object: circle
+  label: circle
   instance: circle-45
   kind: grid-scan
   split: test
@@ -9341,7 +9341,7 @@ flights:
   sha256: bb3a3831bcf59d177de555094bdb575f8237a140f7bafc989788907ea2dcf93a
 - id: demo-circle-46-grid0
   path: grid/demo-circle-46-grid0.mcap
-  object: circle
+  label: circle
   instance: circle-46
   kind: grid-scan
   split: test
@@ -9376,7 +9376,7 @@ flights:
   sha256: 3963c345dadd34b69a4792476b7835a1d7e05c482e444b1916d690972f145f64
 - id: demo-circle-47-grid0
   path: grid/demo-circle-47-grid0.mcap
-  object: circle
+  label: circle
   instance: circle-47
   kind: grid-scan
   split: test
@@ -9411,7 +9411,7 @@ flights:
   sha256: 674b29acfc0b5fbf9441af6895def77cb5ee23d4299bea204164ffe0c6bd9e12
 - id: demo-rectangle-43-grid0
   path: grid/demo-rectangle-43-grid0.mcap
-  object: rectangle
+  label: rectangle
   instance: rectangle-43
   kind: grid-scan
   split: test
@@ -9446,7 +9446,7 @@ flights:
   sha256: fb7ff360fb7461af933b8efc413cdba17b4131254b05d5dd88258485ea536d44
 - id: demo-rectangle-44-grid0
   path: grid/demo-rectangle-44-grid0.mcap
-  object: rectangle
+  label: rectangle
   instance: rectangle-44
   kind: grid-scan
   split: test
@@ -9481,7 +9481,7 @@ flights:
   sha256: 9a3b7cfeb82594ff5f9b2619f3c691b9236c8797931b4ee5964d224d4ad0007e
 - id: demo-rectangle-45-grid0
   path: grid/demo-rectangle-45-grid0.mcap
-  object: rectangle
+  label: rectangle
   instance: rectangle-45
   kind: grid-scan
   split: test
@@ -9516,7 +9516,7 @@ flights:
   sha256: e1dee480184fb10c22929273df36a5182a04a39bb866bca861690290d29efe59
 - id: demo-rectangle-46-grid0
   path: grid/demo-rectangle-46-grid0.mcap
-  object: rectangle
+  label: rectangle
   instance: rectangle-46
   kind: grid-scan
   split: test
@@ -9551,7 +9551,7 @@ flights:
   sha256: aeef9cd60a5484d830daf5f7dc68a856509188acc3391f073a94ee7bbf1d21dd
 - id: demo-rectangle-47-grid0
   path: grid/demo-rectangle-47-grid0.mcap
-  object: rectangle
+  label: rectangle
   instance: rectangle-47
   kind: grid-scan
   split: test
@@ -9586,7 +9586,7 @@ flights:
   sha256: 01a147ae25f9ebb5dfc26dbb4511c9d340a1053bd3036df626a57776a0dd8126
 - id: demo-mug-43-grid0
   path: grid/demo-mug-43-grid0.mcap
-  object: mug
+  label: mug
   instance: mug-43
   kind: grid-scan
   split: test
@@ -9621,7 +9621,7 @@ flights:
   sha256: 9014d79674130ab930b9d4b6cb00c391e459b8a80ddc56b0dfb8b74663715c3b
 - id: demo-mug-44-grid0
   path: grid/demo-mug-44-grid0.mcap
-  object: mug
+  label: mug
   instance: mug-44
   kind: grid-scan
   split: test
@@ -9656,7 +9656,7 @@ flights:
   sha256: 528916b9b5e5d79ca0ee3829a7862feb619ce8f4c72e8ff2e91cfce10d4ea7f1
 - id: demo-mug-45-grid0
   path: grid/demo-mug-45-grid0.mcap
-  object: mug
+  label: mug
   instance: mug-45
   kind: grid-scan
   split: test
@@ -9691,7 +9691,7 @@ flights:
   sha256: 490fead385489851f3ee47aaaaad98df3f37b90b5e3dadac38cdb09ad31f02c2
 - id: demo-mug-46-grid0
   path: grid/demo-mug-46-grid0.mcap
-  object: mug
+  label: mug
   instance: mug-46
   kind: grid-scan
   split: test
@@ -9726,7 +9726,7 @@ flights:
   sha256: 7e981402c960424e9d569dfe5ec437791dd42d1c2d8421801f1cf3268ede0835
 - id: demo-mug-47-grid0
   path: grid/demo-mug-47-grid0.mcap
-  object: mug
+  label: mug
   instance: mug-47
   kind: grid-scan
   split: test

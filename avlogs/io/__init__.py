@@ -16,8 +16,10 @@ if TYPE_CHECKING:
     from avlogs.io import schema
     from avlogs.io.images import decode_image, encode_jpeg, encode_png
     from avlogs.io.manifest import (
+        AddReport,
         Manifest,
         ManifestEntry,
+        add_flights,
         file_sha256,
         load_manifest,
         manifest_root,
@@ -38,6 +40,7 @@ if TYPE_CHECKING:
     from avlogs.io.writer import FlightWriter, meta_to_record, partial_path
 
 __all__ = [
+    "AddReport",
     "Flight",
     "FlightSummary",
     "FlightWriter",
@@ -46,6 +49,7 @@ __all__ = [
     "ManifestEntry",
     "PoseTrack",
     "TopicInfo",
+    "add_flights",
     "decode_image",
     "encode_jpeg",
     "encode_png",

@@ -124,10 +124,10 @@ def generate_dataset(
         raise ConfigError(f"--workers must be >= 1, got {workers}.")
     t0 = time.perf_counter()
     base = Path(root)
-    base.mkdir(parents=True, exist_ok=True)
     entries = list(manifest.entries)
-    for e in entries:  # fail early on bad parameters, before any rendering
+    for e in entries:  # fail early on bad parameters, before any rendering or writing
         spec_from_entry(e)
+    base.mkdir(parents=True, exist_ok=True)
     shas: dict[str, str | None] = {e.flight_id: e.sha256 for e in entries}
     todo: list[tuple[ManifestEntry, str]] = []
     skipped: list[str] = []

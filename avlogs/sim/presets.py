@@ -22,7 +22,7 @@ from avlogs.sim.flight_config import (
     config_from_dict,
 )
 from avlogs.sim.scene import SceneConfig
-from avlogs.types import DEFAULT_CLASSES, FlightKind, Split
+from avlogs.types import DEFAULT_CLASSES, FlightKind, FlightSource, Split
 
 __all__ = ["PRESETS", "PresetConfig", "build_preset", "entry_from_spec", "spec_from_entry"]
 
@@ -163,8 +163,20 @@ def spec_from_entry(entry: ManifestEntry) -> FlightSpec:
     """Rebuild the flight spec a manifest entry describes.
 
     Raises:
-        ConfigError: Missing or invalid generator parameters.
+        ConfigError: The flight was not simulated (no seed), or its generator
+            parameters are missing or invalid.
     """
+    if entry.source is not FlightSource.SIM or entry.seed is None or not entry.params:
+        why = (
+            f"was not simulated (source {entry.source.value!r})"
+            if entry.source is not FlightSource.SIM
+            else "has no generator params in its manifest"
+        )
+        raise ConfigError(
+            f"Flight {entry.flight_id!r} {why}, so `avlogs simulate` cannot regenerate it:"
+            " keep its file under the data root, or regenerate only the simulated flights"
+            " with --only ID ..."
+        )
     p = entry.params
     try:
         index, iseed = int(p["instance_index"]), int(p["instance_seed"])

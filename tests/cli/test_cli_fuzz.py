@@ -424,6 +424,13 @@ def base_invocation(verb: tuple[str, ...], inp: Inputs, work: Path, pipeline: Pa
             **quiet,
         },
         ("recover",): lambda: {"source": [s(inp.grid)], "--out": [w("fixed.mcap")]},
+        ("data", "add"): lambda: {
+            "flights": [s(inp.imported)],
+            "--manifest": [w("added.yaml")],
+            "--root": [s(inp.root)],
+            "--label": ["mug"],
+            "--split": ["train"],
+        },
         ("import",): lambda: {
             "source": [s(inp.bag)],
             "--out": [w("imported.mcap")],

@@ -16,6 +16,7 @@ REPORTING = [
     "info",
     "simulate",
     "data verify",
+    "data add",
     "data sheet",
     "train",
     "eval",

@@ -9,7 +9,7 @@ import pytest
 import avlogs
 from avlogs.cli.main import main
 from avlogs.errors import ConfigError
-from avlogs.io.manifest import embedded_manifest, load_manifest, manifest_root
+from avlogs.io.manifest import embedded_manifest, load_manifest, manifest_root, save_manifest
 
 PACKAGE = Path(avlogs.__file__).resolve().parent
 
@@ -40,3 +40,12 @@ def test_cli_verify_embedded_needs_a_root(tmp_path: Path, capsys: pytest.Capture
     assert err.startswith("error: The data root ") and "--root DIR" in err
     assert main(["data", "verify", "--root", str(tmp_path)]) == 1
     assert "265 flights" in capsys.readouterr().out
+
+
+def test_embedded_manifest_uses_label_and_round_trips_byte_identically(tmp_path: Path):
+    """The class key is ``label`` (not its old name ``object``), and saving the loaded
+    manifest writes the committed file exactly (the demo's sha256s are part of it)."""
+    path = embedded_manifest()
+    text = path.read_text()
+    assert text.count("\n  label: ") == 265 and "object" not in text
+    assert save_manifest(load_manifest(path), tmp_path / "m.yaml").read_text() == text

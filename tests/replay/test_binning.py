@@ -83,4 +83,5 @@ def test_grid_needs_poses_and_valid_origin(tmp_path, capsys):
         )
         == 2
     )
-    assert "error: argument --origin: expected three numbers 'x,y,z', got '1,2'" in capsys.readouterr().err
+    err = capsys.readouterr().err
+    assert "error: argument --origin: expected three numbers 'x,y,z', got '1,2'" in err

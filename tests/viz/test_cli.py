@@ -36,7 +36,8 @@ def test_view_errors(episodes, capsys, tmp_path, monkeypatch):
         capsys.readouterr().err
     )
     assert main(["view", ep, "--out", str(tmp_path / "x.rrd"), "--every", "0"]) == EXIT_ERROR
-    assert "error: argument --every: expected a whole number in [1, 1000000], got 0" in capsys.readouterr().err
+    err = capsys.readouterr().err
+    assert "error: argument --every: expected a whole number in [1, 1000000], got 0" in err
     bad = tmp_path / "bad.mcap"
     bad.write_bytes(b"not mcap")
     assert main(["view", str(bad), "--out", str(tmp_path / "x.rrd")]) == EXIT_ERROR
