@@ -24,6 +24,7 @@ from typing import Literal, Protocol
 import numpy as np
 from numpy.typing import NDArray
 
+from avlogs.checks import check_choice, check_number
 from avlogs.errors import ReplayError
 from avlogs.replay.lattice import cells_of_move
 
@@ -158,12 +159,17 @@ class ActiveConfig:
     ior_radius_px: float = 40.0
 
     def __post_init__(self) -> None:
-        if self.axes not in ("xy", "x"):
-            raise ReplayError(f"axes must be 'xy' or 'x', got {self.axes!r}.")
-        if self.max_steps_per_move < 1:
-            raise ReplayError(f"max_steps_per_move must be >= 1, got {self.max_steps_per_move}.")
-        if self.ior_radius_px < 0:
-            raise ReplayError(f"ior_radius_px must be >= 0, got {self.ior_radius_px}.")
+        check_choice(ReplayError, "ActiveConfig.axes", self.axes, ("xy", "x"))
+        check_number(
+            ReplayError, "ActiveConfig.max_steps_per_move", self.max_steps_per_move, 1, integer=True
+        )
+        check_choice(
+            ReplayError,
+            "ActiveConfig.inhibition_of_return",
+            self.inhibition_of_return,
+            (True, False),
+        )
+        check_number(ReplayError, "ActiveConfig.ior_radius_px", self.ior_radius_px, 0)
 
 
 class ActiveController:

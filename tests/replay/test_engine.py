@@ -467,3 +467,23 @@ def test_oracle_stays_within_its_reach() -> None:
     ora = OracleController(truth, budget=1, max_steps_per_move=2)
     ep = run((0, 0), index=idx, views=views, controller=ora, budget=1)
     assert ep.steps[-1].cell == (1, 0)
+
+
+@pytest.mark.parametrize(
+    ("fields", "match"),
+    [
+        ({"ior_radius_px": float("nan")}, r"ActiveConfig\.ior_radius_px must be >= 0, got nan"),
+        ({"ior_radius_px": -1.0}, r"ActiveConfig\.ior_radius_px must be >= 0, got -1\.0"),
+        ({"max_steps_per_move": 1.5}, r"ActiveConfig\.max_steps_per_move must be a positive int"),
+        ({"max_steps_per_move": 0}, r"ActiveConfig\.max_steps_per_move must be a positive int"),
+        ({"axes": "y"}, r"ActiveConfig\.axes must be one of \['xy', 'x'\], got 'y'"),
+        ({"inhibition_of_return": 1}, r"ActiveConfig\.inhibition_of_return must be one of"),
+    ],
+)
+def test_active_config_refuses_bad_fields(fields, match):
+    """A NaN radius would silently turn inhibition of return off; each is refused."""
+    from avlogs.errors import ReplayError
+    from avlogs.replay.controllers import ActiveConfig
+
+    with pytest.raises(ReplayError, match=match):
+        ActiveConfig(**fields)
