@@ -84,7 +84,18 @@ class Pose:
 
 @dataclass(frozen=True, slots=True)
 class CameraModel:
-    """Pinhole camera with plumb-bob distortion, as in ``sensor_msgs/msg/CameraInfo``."""
+    """Pinhole camera with plumb-bob distortion, as in ``sensor_msgs/msg/CameraInfo``.
+
+    A camera whose calibration is not known (a bag without ``CameraInfo`` and no
+    intrinsics file) has ``intrinsics_known=False``: its size is the frames' (or 0x0 for
+    a flight without frames), and ``fx_px``, ``fy_px``, ``cx_px``, ``cy_px`` are 0 and
+    ``distortion`` is empty, never another camera's numbers. Build one with
+    :meth:`unknown`; code that needs the intrinsics calls :meth:`require_intrinsics`.
+    In the metadata JSON the focal lengths and principal point of such a camera are
+    ``null`` and ``intrinsics_known`` is ``false``; a known camera's JSON has no
+    ``intrinsics_known`` key (a missing key means known, as in files written before it
+    existed).
+    """
 
     width_px: int
     height_px: int
@@ -94,24 +105,84 @@ class CameraModel:
     cy_px: float
     distortion: tuple[float, ...] = (0.0, 0.0, 0.0, 0.0, 0.0)
     distortion_model: str = "plumb_bob"
+    intrinsics_known: bool = True
 
     def __post_init__(self) -> None:
-        if self.width_px <= 0 or self.height_px <= 0:
+        w, h = self.width_px, self.height_px
+        if self.intrinsics_known:
+            if w <= 0 or h <= 0:
+                raise ConfigError(f"Camera size must be positive, got {w}x{h}.")
+            if not (math.isfinite(self.fx_px) and math.isfinite(self.fy_px)) or not (
+                self.fx_px > 0 and self.fy_px > 0
+            ):
+                raise ConfigError(
+                    f"Focal lengths must be positive, got {self.fx_px}, {self.fy_px}."
+                )
+            if not (math.isfinite(self.cx_px) and math.isfinite(self.cy_px)):
+                raise ConfigError(
+                    f"The principal point must be finite, got {self.cx_px}, {self.cy_px}."
+                )
+            if not all(math.isfinite(v) for v in self.distortion):
+                raise ConfigError(f"Distortion coefficients must be finite, got {self.distortion}.")
+            return
+        if w < 0 or h < 0 or (w == 0) != (h == 0):
+            raise ConfigError(f"Camera size must be positive (or 0x0 when not known), got {w}x{h}.")
+        placeholders = (self.fx_px, self.fy_px, self.cx_px, self.cy_px)
+        if any(v != 0 for v in placeholders) or self.distortion or self.distortion_model:
             raise ConfigError(
-                f"Camera size must be positive, got {self.width_px}x{self.height_px}."
+                "A camera with unknown intrinsics has fx, fy, cx, cy = 0, no distortion and"
+                f" no distortion model, got {placeholders}, {self.distortion},"
+                f" {self.distortion_model!r}; build it with CameraModel.unknown()."
             )
-        if self.fx_px <= 0 or self.fy_px <= 0:
-            raise ConfigError(f"Focal lengths must be positive, got {self.fx_px}, {self.fy_px}.")
+
+    @classmethod
+    def unknown(cls, width_px: int = 0, height_px: int = 0) -> CameraModel:
+        """A camera of known size (0x0: not even that) whose intrinsics are not known."""
+        return cls(width_px, height_px, 0.0, 0.0, 0.0, 0.0, (), "", intrinsics_known=False)
+
+    @property
+    def size_known(self) -> bool:
+        """Whether the image size is known (it is unless the flight has no frames)."""
+        return self.width_px > 0
+
+    def require_intrinsics(self, what: str) -> CameraModel:
+        """Return this camera, or raise :class:`ConfigError` if its intrinsics are unknown.
+
+        Args:
+            what: What needs them, for the message (e.g. ``"avlogs grid on flights/x.mcap"``).
+        """
+        if not self.intrinsics_known:
+            size = f"{self.width_px}x{self.height_px}" if self.size_known else "unknown size"
+            raise ConfigError(
+                f"{what} needs the camera's focal lengths, but this flight's camera ({size})"
+                " has unknown intrinsics (its log had no sensor_msgs/CameraInfo). Import it"
+                " again with `avlogs import ... --intrinsics CALIB.yaml`, or give the focal"
+                " lengths where the command takes them (`avlogs grid --fx PX --fy PX`)."
+            )
+        return self
 
     def to_json(self) -> str:
         """Serialise to a JSON object string (the metadata record's ``camera`` field)."""
-        return json.dumps(asdict(self), sort_keys=True)
+        data: dict[str, Any] = asdict(self)
+        if self.intrinsics_known:
+            del data["intrinsics_known"]  # the JSON of files written before the field
+        else:
+            data.update(fx_px=None, fy_px=None, cx_px=None, cy_px=None)
+        return json.dumps(data, sort_keys=True)
 
     @classmethod
     def from_json(cls, text: str) -> CameraModel:
-        """Parse the JSON written by :meth:`to_json`."""
+        """Parse the JSON written by :meth:`to_json` (no ``intrinsics_known``: known)."""
         data = json.loads(text)
         data["distortion"] = tuple(data.get("distortion", ()))
+        if data.get("intrinsics_known", True) is False:
+            for key in ("fx_px", "fy_px", "cx_px", "cy_px"):
+                data[key] = 0.0 if data.get(key) is None else data[key]
+        elif "intrinsics_known" in data and data["intrinsics_known"] is not True:
+            raise ConfigError(
+                f"Camera field intrinsics_known must be true or false, got"
+                f" {data['intrinsics_known']!r}."
+            )
         return cls(**data)
 
 

@@ -3,7 +3,9 @@
 Fit a lattice to a flight's camera poses (plane perpendicular to the mean viewing
 direction, centred on the median position or --origin) and write the flight again as a
 grid scan; then report which cells have views, the holes and the duplicates. Replay it
-with `avlogs replay ... --tolerance 0.5`.
+with `avlogs replay ... --tolerance 0.5`. The lattice spacing needs the camera's focal
+length: a flight imported without a calibration (unknown intrinsics, see `avlogs info`)
+needs --fx (and --fy), which the grid scan then records.
 """
 
 from __future__ import annotations
@@ -49,6 +51,21 @@ def add_parser(sub: Any) -> None:
         default=0.5,
         help="snap tolerance, in spacings (0-0.5]",
     )
+    focal = number(0, 100_000, low_open=True)
+    p.add_argument(
+        "--fx",
+        type=focal,
+        metavar="PX",
+        help="focal length along image x in pixels: required when the flight's camera"
+        " intrinsics are unknown, else it replaces the flight's (principal point: the image"
+        " centre when unknown)",
+    )
+    p.add_argument(
+        "--fy",
+        type=focal,
+        metavar="PX",
+        help="focal length along image y in pixels (default: --fx)",
+    )
     p.add_argument("--json", action="store_true", help="print the result as JSON")
 
 
@@ -63,22 +80,25 @@ def _origin(text: str) -> tuple[float, float, float]:
 def run(args: argparse.Namespace) -> int:
     """Fit, write, index, report."""
     from avlogs.errors import ConfigError
-    from avlogs.io import open_flight
-    from avlogs.replay.binning import bin_flight, estimate_grid
+    from avlogs.io import PoseTrack, open_flight, schema
+    from avlogs.replay.binning import bin_flight, estimate_grid, grid_camera, require_frames
     from avlogs.replay.index import build_view_index
 
     flight = open_flight(args.flight)
+    require_frames(flight)
     if flight.camera is None:
         raise ConfigError(f"{args.flight} has no camera model; import it with `avlogs import`.")
+    camera = grid_camera(flight.camera, args.fx, args.fy, f"`avlogs grid` on {args.flight}")
+    has_poses = flight.summary.topic(schema.TOPIC_POSE) is not None
     grid = estimate_grid(
-        flight.read_poses(),
-        flight.camera.fx_px,
+        flight.read_poses() if has_poses else PoseTrack.build([], [], []),
+        camera.fx_px,
         args.standoff_m,
         step_px=args.step_px,
         step_multiple=args.step_multiple,
         origin_m=args.origin,
     )
-    out = bin_flight(flight, args.out, grid)
+    out = bin_flight(flight, args.out, grid, camera)
     idx = build_view_index(open_flight(out), tolerance=args.tolerance)
     nx, ny = grid.shape
     rec = {
@@ -89,6 +109,8 @@ def run(args: argparse.Namespace) -> int:
         "holes": len(idx.holes),
         "duplicates": len(idx.duplicates),
         "unmatched_frames": len(idx.unmatched),
+        "fx_px": camera.fx_px,
+        "fy_px": camera.fy_px,
     }
     if args.json:
         print(json.dumps(rec, sort_keys=True))

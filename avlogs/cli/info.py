@@ -50,11 +50,11 @@ def _fmt_text(rec: dict[str, Any]) -> str:
         row("split", rec["split"])
     row("duration", f"{rec['duration_s']:.3f} s")
     rate = f" at {rec['frame_rate_hz']:.2f} Hz" if rec["frame_rate_hz"] else ""
-    row("frames", f"{rec['frames']}{rate}")
+    row("frames", f"{rec['frames']}{rate}" if rec["frames"] else "0 (no camera frames)")
     if rec["pose_coverage"] is not None:
         row("poses", f"{rec['poses']} (coverage {100 * rec['pose_coverage']:.1f}% of frames)")
     else:
-        row("poses", "none")
+        row("poses", str(rec["poses"]) if rec["poses"] else "none")
     g = rec["grid"]
     if g:
         nx, ny = g["shape"]
@@ -64,7 +64,13 @@ def _fmt_text(rec: dict[str, Any]) -> str:
             f" {g['standoff_m']:.3f} m, {g['frames_per_cell']} frame(s)/cell",
         )
     cam = rec["camera"]
-    if cam:
+    if cam and not cam.get("intrinsics_known", True):
+        if cam["width_px"]:
+            size = f"{cam['width_px']}x{cam['height_px']}"
+            row("camera", f"{size}, intrinsics unknown (no calibration in the log)")
+        else:
+            row("camera", "none (no camera frames, no calibration)")
+    elif cam:
         row(
             "camera",
             f"{cam['width_px']}x{cam['height_px']} fx {cam['fx_px']:.2f} fy {cam['fy_px']:.2f}"

@@ -14,6 +14,8 @@ from avlogs._lazy import attach
 
 if TYPE_CHECKING:
     from avlogs.io import schema
+    from avlogs.io.bags import ImportConfig, ImportReport, import_log
+    from avlogs.io.calibration import load_camera_yaml
     from avlogs.io.images import decode_image, encode_jpeg, encode_png
     from avlogs.io.manifest import (
         AddReport,
@@ -45,6 +47,8 @@ __all__ = [
     "FlightSummary",
     "FlightWriter",
     "Frame",
+    "ImportConfig",
+    "ImportReport",
     "Manifest",
     "ManifestEntry",
     "PoseTrack",
@@ -54,6 +58,8 @@ __all__ = [
     "encode_jpeg",
     "encode_png",
     "file_sha256",
+    "import_log",
+    "load_camera_yaml",
     "load_manifest",
     "make_rosbag2_folder",
     "manifest_root",

@@ -45,7 +45,8 @@ def describe_flight(
         "generator": None,
     }
     if meta is not None:
-        out["camera"] = json.loads(meta.camera.to_json())
+        cam = meta.camera
+        out["camera"] = json.loads(cam.to_json()) | {"intrinsics_known": cam.intrinsics_known}
         out["generator"] = {
             "name": meta.generator,
             "version": meta.generator_version,
@@ -55,6 +56,8 @@ def describe_flight(
             g = meta.grid
             out["grid"] = json.loads(g.to_json()) | {"cells": g.cell_count, "shape": list(g.shape)}
     if image is None or frames == 0:
+        pose = summ.topic(pose_topic)
+        out["poses"] = pose.count if pose is not None else 0  # nothing to cover
         return out
     flight.require_topic(image_topic, s.TYPE_COMPRESSED_IMAGE, "--image-topic")
     # Frame stamps come from the index-ordered raw messages' headers; nothing is decoded.

@@ -2,10 +2,12 @@
 
 from __future__ import annotations
 
+import math
 from typing import Any
 
 import numpy as np
 
+from avlogs.errors import LogError, LogFormatError
 from avlogs.io import schema as s
 from avlogs.io.codec import typestore
 from avlogs.io.stamps import ns_from_stamp
@@ -87,7 +89,17 @@ def build_vector3_stamped(
 
 
 def build_camera_info(stamp_ns: int, camera: CameraModel, frame_id: str = s.FRAME_CAMERA) -> Any:
-    """Build a ``sensor_msgs/msg/CameraInfo`` for a pinhole camera with no rectification."""
+    """Build a ``sensor_msgs/msg/CameraInfo`` for a pinhole camera with no rectification.
+
+    Raises:
+        LogError: The camera's intrinsics are not known: a flight without a calibration
+            has no ``CameraInfo`` message rather than one with made-up numbers.
+    """
+    if not camera.intrinsics_known:
+        raise LogError(
+            f"The camera ({camera.width_px}x{camera.height_px}) has unknown intrinsics; a"
+            " flight without a calibration gets no CameraInfo message."
+        )
     t = _types()
     fx, fy, cx, cy = camera.fx_px, camera.fy_px, camera.cx_px, camera.cy_px
     return t[s.TYPE_CAMERA_INFO](
@@ -107,19 +119,52 @@ def build_camera_info(stamp_ns: int, camera: CameraModel, frame_id: str = s.FRAM
     )
 
 
-def camera_from_msg(msg: Any) -> CameraModel:
-    """Return the :class:`CameraModel` of a ``sensor_msgs/msg/CameraInfo`` message."""
-    k = [float(v) for v in msg.k]
+def camera_from_msg(msg: Any, source: str = "a CameraInfo message") -> CameraModel:
+    """Return the :class:`CameraModel` of a ``sensor_msgs/CameraInfo`` message.
+
+    Reads ROS 2 (``k``, ``d``) and ROS 1 (``K``, ``D``) field names. A message whose
+    ``K`` has no positive focal lengths (all zeros: ROS's "uncalibrated") gives a camera
+    of its size with unknown intrinsics.
+
+    Raises:
+        LogFormatError: No size (0x0) and no calibration, a ``K`` that is not 9 finite
+            numbers, or non-finite distortion.
+    """
+    k = [float(v) for v in _field(msg, "k")]
+    d = tuple(float(v) for v in _field(msg, "d"))
+    width, height = int(msg.width), int(msg.height)
+    if len(k) != 9 or not all(math.isfinite(v) for v in (*k, *d)):
+        raise LogFormatError(
+            f"{source} has K {k} and D {list(d)}; expected 9 finite numbers in K and finite"
+            " distortion coefficients."
+        )
+    if not (k[0] > 0 and k[4] > 0):
+        if width <= 0 or height <= 0:
+            raise LogFormatError(
+                f"{source} is uncalibrated (K = {k}) and has no image size"
+                f" ({width}x{height}); it says nothing about the camera."
+            )
+        return CameraModel.unknown(width, height)
+    if width <= 0 or height <= 0:
+        raise LogFormatError(
+            f"{source} has image size {width}x{height}; a calibrated camera needs a positive size."
+        )
     return CameraModel(
-        width_px=int(msg.width),
-        height_px=int(msg.height),
+        width_px=width,
+        height_px=height,
         fx_px=k[0],
         fy_px=k[4],
         cx_px=k[2],
         cy_px=k[5],
-        distortion=tuple(float(v) for v in msg.d),
+        distortion=d,
         distortion_model=str(msg.distortion_model) or "plumb_bob",
     )
+
+
+def _field(msg: Any, name: str) -> Any:
+    """A field under its ROS 2 (lower-case) or ROS 1 (upper-case) name."""
+    value = getattr(msg, name, None)
+    return getattr(msg, name.upper()) if value is None else value
 
 
 def build_probabilities(values: Any, class_names: tuple[str, ...]) -> Any:

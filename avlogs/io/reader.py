@@ -57,6 +57,7 @@ __all__ = ["Flight", "FlightSummary", "Frame", "TopicInfo", "meta_from_record", 
 #: Pose topic types :meth:`Flight.read_poses` reads (``Odometry`` comes from imports).
 POSE_TYPES: Final = (s.TYPE_POSE_STAMPED, "nav_msgs/msg/Odometry")
 
+
 @dataclass(frozen=True, slots=True)
 class TopicInfo:
     """One topic of a log: name, message type and message count."""

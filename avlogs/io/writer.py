@@ -179,7 +179,7 @@ class FlightWriter:
     # -- the format's topics -----------------------------------------------------------
     def add_frame(self, stamp_ns: int, data: bytes, fmt: str = s.IMAGE_FORMAT_JPEG) -> None:
         """Write one camera frame (encoded JPEG bytes) stamped ``stamp_ns``."""
-        if not self._camera_info_written:
+        if not self._camera_info_written and self.meta.camera.intrinsics_known:
             self.add_message(
                 s.TOPIC_CAMERA_INFO,
                 s.TYPE_CAMERA_INFO,

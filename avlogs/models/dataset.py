@@ -37,7 +37,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from avlogs.errors import AvlogsError, ConfigError, ModelError
-from avlogs.io import decode_image, open_flight
+from avlogs.io import decode_image, open_flight, schema
 from avlogs.io.atomic import commit_dir, make_temp_dir
 from avlogs.io.images import DECODE_SCALES
 from avlogs.io.jsonutil import dumps_strict
@@ -284,7 +284,17 @@ def _decode_flight(
 ) -> NDArray[np.uint8]:
     try:
         flight = open_flight(ref.path)
+        frames = flight.summary.topic(schema.TOPIC_IMAGE)
+        if frames is None or frames.count == 0:
+            holds = [f"{t.topic} ({t.count})" for t in flight.summary.topics if t.count]
+            raise ModelError(
+                f"Training flight {ref.flight_id!r} ({ref.path}) has no camera frames (no"
+                f" messages on {schema.TOPIC_IMAGE}; it holds {holds or 'no messages'}); training"
+                " needs frames. Leave it out of the training flights."
+            )
         raws = [fr.data for fr in flight.iter_frames(decode=False, pose_topic=None)]
+    except ModelError:
+        raise
     except AvlogsError as err:
         raise ModelError(f"Cannot read training flight {ref.flight_id!r}: {err}") from err
     c, h, w = config.input_shape

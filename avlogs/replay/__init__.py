@@ -16,7 +16,7 @@ from typing import TYPE_CHECKING
 from avlogs._lazy import attach
 
 if TYPE_CHECKING:
-    from avlogs.replay.binning import bin_flight, estimate_grid
+    from avlogs.replay.binning import bin_flight, estimate_grid, grid_camera, require_frames
     from avlogs.replay.controllers import (
         ActiveConfig,
         ActiveController,
@@ -75,11 +75,13 @@ __all__ = [
     "bin_flight",
     "build_view_index",
     "estimate_grid",
+    "grid_camera",
     "load_or_build_view_index",
     "load_results",
     "perceiver_from_run",
     "prepare_caches",
     "replay",
+    "require_frames",
     "run_episode",
     "save_episode",
     "save_results",

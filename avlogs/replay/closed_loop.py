@@ -230,6 +230,7 @@ def fly_grid(
     camera = flight.meta.camera if flight.meta else None
     if camera is None:
         raise ReplayError(f"{flight.path} has no camera model in its metadata.")
+    camera.require_intrinsics(f"Replaying {flight.path}")  # steps are pixels of this camera
     plane = FlightPlane(index.grid, camera)
     views = RenderedViews(plane, spec, perceiver)
     centre = (camera.cx_px, camera.cy_px)

@@ -21,6 +21,7 @@ import numpy as np
 
 from avlogs.errors import ReplayError
 from avlogs.io import Flight
+from avlogs.io import schema as s
 from avlogs.io.atomic import write_atomic
 from avlogs.io.jsonutil import dumps_strict
 from avlogs.io.manifest import file_sha256
@@ -157,6 +158,13 @@ def build_view_index(
         )
     grid = _grid_of(flight)  # raises ReplayError for a flight without metadata
     assert flight.meta is not None  # internal: checked by _grid_of; narrows the type only
+    image = flight.summary.topic(s.TOPIC_IMAGE)
+    if image is None or image.count == 0:
+        raise ReplayError(
+            f"Grid scan {flight.meta.flight_id!r} ({flight.path}) has no camera frames (no"
+            f" messages on {s.TOPIC_IMAGE}); a replay answers moves with logged views. Replay"
+            " a grid scan with frames."
+        )
     o = np.asarray(grid.origin_m)
     u = np.asarray(grid.u_axis) / np.linalg.norm(grid.u_axis)
     v = np.asarray(grid.v_axis) / np.linalg.norm(grid.v_axis)

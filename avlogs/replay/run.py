@@ -246,6 +246,7 @@ def replay_grid(
     camera = flight.meta.camera if flight.meta else None
     if camera is None:
         raise ReplayError(f"{flight.path} has no camera model in its metadata.")
+    camera.require_intrinsics(f"Replaying {flight.path}")  # steps are pixels of this camera
     centre = (camera.cx_px, camera.cy_px)
     px = (index.grid.cell_shift_px(camera.fx_px), index.grid.cell_shift_px(camera.fy_px))
     views: ViewSource

@@ -149,21 +149,27 @@ class _FlightLogger:
                 static=True,
             )
         plane_m = 0.3 * grid.standoff_m if grid else 0.1
-        rec.log(
-            e.IMAGE,
-            rr.Pinhole(
-                image_from_camera=[[cam.fx_px, 0, cam.cx_px], [0, cam.fy_px, cam.cy_px], [0, 0, 1]],
-                resolution=[cam.width_px, cam.height_px],
-                camera_xyz=rr.ViewCoordinates.RDF,
-                image_plane_distance=plane_m,
-            ),
-            static=True,
-        )
+        if cam.intrinsics_known:
+            rec.log(
+                e.IMAGE,
+                rr.Pinhole(
+                    image_from_camera=[
+                        [cam.fx_px, 0, cam.cx_px],
+                        [0, cam.fy_px, cam.cy_px],
+                        [0, 0, 1],
+                    ],
+                    resolution=[cam.width_px, cam.height_px],
+                    camera_xyz=rr.ViewCoordinates.RDF,
+                    image_plane_distance=plane_m,
+                ),
+                static=True,
+            )
+            centre, label = (cam.cx_px, cam.cy_px), "centre"
+        else:  # no pinhole to place the image in 3D: the frames show in 2D only
+            centre, label = (cam.width_px / 2, cam.height_px / 2), "image centre (no intrinsics)"
         rec.log(
             e.CENTRE,
-            rr.Points2D(
-                [[cam.cx_px, cam.cy_px]], radii=[5.0], colors=[(255, 255, 255)], labels=["centre"]
-            ),
+            rr.Points2D([centre], radii=[5.0], colors=[(255, 255, 255)], labels=[label]),
             static=True,
         )
         log_mask_classes(rr, rec)

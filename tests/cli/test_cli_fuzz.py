@@ -440,6 +440,7 @@ def base_invocation(verb: tuple[str, ...], inp: Inputs, work: Path, pipeline: Pa
             "flight": [s(inp.imported)],
             "--out": [w("grid.mcap")],
             "--standoff-m": ["1.0"],
+            "--fx": ["500"],  # the bag has no CameraInfo: its intrinsics are unknown
         },
         ("replay",): lambda: {
             "--run": [s(inp.run)],

@@ -201,10 +201,16 @@ def test_import_ros2_bags_and_bare_mcap(tmp_path):
 
 
 def test_import_errors(tmp_path, ros1_bag):
-    with pytest.raises(TopicNotFoundError, match=r"No camera topic \['/nope'\] in .*; it has \["):
+    with pytest.raises(
+        TopicNotFoundError,
+        match=r"--image-topic /nope is not a topic of .*; it has \[.*\]\. Check the name, or"
+        r" leave --image-topic out\.",
+    ):
         import_log(ros1_bag, tmp_path / "x.mcap", ImportConfig(image_topic="/nope"))
     with pytest.raises(
-        LogFormatError, match=r"Image topic '/bebop/odom' .* has type 'nav_msgs/msg/Odometry'"
+        LogFormatError,
+        match=r"--image-topic /bebop/odom in .* has type 'nav_msgs/msg/Odometry'; --image-topic"
+        r" takes \['sensor_msgs/msg/Image', 'sensor_msgs/msg/CompressedImage'\]\.",
     ):
         import_log(ros1_bag, tmp_path / "x.mcap", ImportConfig(image_topic="/bebop/odom"))
     weird = tmp_path / "notes.txt"

@@ -61,3 +61,31 @@ def test_view_help(capsys):
     text = capsys.readouterr().out
     for flag in ("--out", "--spawn", "--no-perception", "--every", "--quiet"):
         assert flag in text
+
+
+def test_view_of_a_flight_with_unknown_intrinsics(tmp_path, capsys):
+    """An imported flight whose log had no CameraInfo: no camera_info message is written,
+    and its recording has no pinhole (nothing to place the image with), only 2D frames."""
+    from avlogs.io import FlightWriter, encode_jpeg, open_flight
+    from avlogs.io.schema import TOPIC_CAMERA_INFO
+    from avlogs.types import CameraModel, FlightKind, FlightMeta, FlightSource, Pose
+    from tests.conftest import synthetic_image
+    from tests.viz.conftest import read_rows
+
+    camera = CameraModel.unknown(214, 120)
+    meta = FlightMeta("odd-cam", "mug", FlightKind.FREE_FLIGHT, FlightSource.IMPORT, camera=camera)
+    path = tmp_path / "odd.mcap"
+    with FlightWriter(path, meta) as w:
+        for i in range(3):
+            t = 10**18 + i * 10**8
+            w.add_frame(t, encode_jpeg(synthetic_image(i, 120, 214)))
+            w.add_pose(t, Pose((0.01 * i, 0.0, -1.0)))
+    flight = open_flight(path)
+    assert flight.summary.topic(TOPIC_CAMERA_INFO) is None
+    assert flight.meta is not None and not flight.meta.camera.intrinsics_known
+    out = tmp_path / "odd.rrd"
+    assert main(["view", str(path), "--out", str(out), "--quiet"]) == 0
+    verify(out)
+    (store,) = read_rrd(out).values()
+    assert store.logged_steps("/world/camera/image/rgb") == [0, 1, 2]
+    assert not read_rows(out, "/world/camera/image", "Pinhole:image_from_camera")
