@@ -296,6 +296,13 @@ def prepare_training(
         present = {r.label for r in refs}
         classes = tuple(c for c in manifest_classes if c in present)
         classes += tuple(sorted(present - set(classes)))
+        if len(classes) < 2:
+            raise ConfigError(
+                f"Manifest {manifest_path} has {'/'.join(kinds)} flights of"
+                f" {len(classes)} class{'' if len(classes) == 1 else 'es'} ({list(classes)});"
+                " a classifier needs at least two. Add flights of another class (`avlogs"
+                " data add`), or pass --classes with two or more names."
+            )
     mconfig = _model_config(opts, preset_model, smodel, classes)
 
     val_refs = [r for r in refs if r.split == Split.VAL]

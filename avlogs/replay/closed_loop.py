@@ -231,6 +231,7 @@ def fly_grid(
     if camera is None:
         raise ReplayError(f"{flight.path} has no camera model in its metadata.")
     camera.require_intrinsics(f"Replaying {flight.path}")  # steps are pixels of this camera
+    perceiver = perceiver.for_frames((camera.height_px, camera.width_px))
     plane = FlightPlane(index.grid, camera)
     views = RenderedViews(plane, spec, perceiver)
     centre = (camera.cx_px, camera.cy_px)

@@ -34,7 +34,7 @@ from avlogs.replay.run import (
     prepare_caches,
     replay,
 )
-from avlogs.types import FlightKind
+from avlogs.types import BEBOP2_CAMERA, FlightKind
 
 __all__ = ["Experiment", "ExperimentResult", "grid_flights", "grid_specs", "run_experiment"]
 
@@ -215,7 +215,9 @@ def run_experiment(
         "model_key": perceiver.model_key,
         "perceiver_key": perceiver.key,
         "perception": perceiver.config.to_dict(),
-        "decode_scale": perceiver.decode_scale,
+        # Per grid: the largest libjpeg scale whose frame covers the model input, as
+        # training chose it per flight.
+        "decode_scales": {str(f): perceiver.for_frames(_frame_hw(f)).decode_scale for f in paths},
         "class_names": list(perceiver.class_names),
         "flights": [str(f) for f in paths],
         "modes": list(experiment.modes),
@@ -265,3 +267,9 @@ def _save_episodes(
             save_episode(path, opened[i], indexes[i], g.episodes[k], class_names, cfg, k, views)
             paths.append(path)
     return paths
+
+
+def _frame_hw(path: Any) -> tuple[int, int]:
+    meta = open_flight(path).meta
+    camera = meta.camera if meta is not None else BEBOP2_CAMERA
+    return camera.height_px, camera.width_px

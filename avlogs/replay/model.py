@@ -31,6 +31,9 @@ def perceiver_from_run(
 ) -> ViewPerceiver:
     """Build the perceiver of a trained run (see the module docstring).
 
+    ``camera`` sets the default decode scale; the replay re-picks it per grid from the
+    grid's own frame size (:meth:`ViewPerceiver.for_frames`), as training did per flight.
+
     Raises:
         ModelError: The run or its checkpoint is missing or damaged, or its segmentation
             unknown.
@@ -51,4 +54,5 @@ def perceiver_from_run(
         model_key=file_sha256(weights),
         decode_scale=scale,
         max_regions=max_regions,
+        input_hw=(mc.height_px, mc.width_px),
     )

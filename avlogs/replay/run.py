@@ -247,6 +247,7 @@ def replay_grid(
     if camera is None:
         raise ReplayError(f"{flight.path} has no camera model in its metadata.")
     camera.require_intrinsics(f"Replaying {flight.path}")  # steps are pixels of this camera
+    perceiver = perceiver.for_frames((camera.height_px, camera.width_px))
     centre = (camera.cx_px, camera.cy_px)
     px = (index.grid.cell_shift_px(camera.fx_px), index.grid.cell_shift_px(camera.fy_px))
     views: ViewSource
@@ -337,6 +338,10 @@ def _prepare_one(args: tuple[str, ViewPerceiver, float, str | None]) -> str:
     flight = open_flight(path)
     index = load_or_build_view_index(flight, tolerance=tolerance)
     folder = Path(cache_dir) if cache_dir else flight.path.parent / ".avlogs-cache"
+    if flight.meta is not None:  # decoded as training decoded frames of this size
+        perceiver = perceiver.for_frames(
+            (flight.meta.camera.height_px, flight.meta.camera.width_px)
+        )
     load_or_build_table(flight, index, perceiver, folder)
     return index.flight_id
 

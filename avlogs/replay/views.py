@@ -28,6 +28,7 @@ from avlogs.errors import ReplayError
 from avlogs.io import Flight, decode_image
 from avlogs.io.atomic import atomic_path
 from avlogs.io.images import DECODE_SCALES
+from avlogs.models.dataset import choose_decode_scale
 from avlogs.perception import Classifier, PerceptionConfig, perceive
 from avlogs.replay.index import ViewIndex
 
@@ -69,6 +70,8 @@ class ViewPerceiver:
         model_key: Identifies the classifier's weights (e.g. the checkpoint's sha256).
         decode_scale: JPEG decoded at 1/scale inside libjpeg; regions are scaled back.
         max_regions: Regions kept per view (for inhibition of return).
+        input_hw: The classifier's input size (H, W). When given, :meth:`for_frames`
+            picks the decode scale of a flight's frame size as training did.
     """
 
     def __init__(
@@ -79,6 +82,7 @@ class ViewPerceiver:
         *,
         decode_scale: int = 4,
         max_regions: int = 8,
+        input_hw: tuple[int, int] | None = None,
     ) -> None:
         if decode_scale not in DECODE_SCALES:
             raise ReplayError(f"decode_scale must be one of {DECODE_SCALES}, got {decode_scale}.")
@@ -89,6 +93,28 @@ class ViewPerceiver:
         self.model_key = model_key
         self.decode_scale = decode_scale
         self.max_regions = max_regions
+        self.input_hw = input_hw
+
+    def for_frames(self, frame_hw: tuple[int, int]) -> ViewPerceiver:
+        """This perceiver at the decode scale training used for frames of ``frame_hw``.
+
+        Training decodes each flight at the largest libjpeg scale whose frame still
+        covers the model input (:func:`~avlogs.models.choose_decode_scale`); views of a
+        grid with that frame size must be decoded alike. Unchanged without ``input_hw``.
+        """
+        if self.input_hw is None:
+            return self
+        scale = choose_decode_scale(frame_hw, self.input_hw)
+        if scale == self.decode_scale:
+            return self
+        return ViewPerceiver(
+            self.classifier,
+            self.config,
+            self.model_key,
+            decode_scale=scale,
+            max_regions=self.max_regions,
+            input_hw=self.input_hw,
+        )
 
     @property
     def class_names(self) -> tuple[str, ...]:

@@ -242,3 +242,14 @@ def test_eval_bad_run(tmp_path: Path, capsys: pytest.CaptureFixture[str]):
     (tmp_path / "config.json").write_text("{}")
     assert main(["eval", "--run", str(tmp_path)]) == 2
     assert "has no data section" in _error_line(capsys)
+
+
+def test_manifest_of_one_class_is_told_so(tmp_path: Path, capsys: pytest.CaptureFixture[str]):
+    manifest = write_dataset(
+        tmp_path, [("mug-a", "mug", Split.TRAIN, 2), ("mug-b", "mug", Split.TRAIN, 2)]
+    )
+    out = tmp_path / "r"
+    assert main(["train", "--manifest", str(manifest), "--out", str(out), "--quiet"]) == 2
+    line = _error_line(capsys)
+    assert "flights of 1 class (['mug']); a classifier needs at least two" in line
+    assert "CnnConfig" not in line
