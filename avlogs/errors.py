@@ -12,6 +12,7 @@ __all__ = [
     "AvlogsError",
     "ConfigError",
     "EvalError",
+    "ExecutorError",
     "LogError",
     "LogFormatError",
     "LogTruncatedError",
@@ -31,6 +32,11 @@ class AvlogsError(Exception):
 
 class ConfigError(AvlogsError, ValueError):
     """A configuration or command-line value is invalid (cli and config layer)."""
+
+
+class ExecutorError(AvlogsError):
+    """Tasks cannot run: a cluster that cannot be reached, or a task lost more often than
+    its retries allow (a worker process or node that keeps dying)."""
 
 
 class LogError(AvlogsError):

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import os
+import re
 import signal
 import subprocess
 import sys
@@ -114,3 +115,151 @@ def _running(pid: int) -> bool:
     except OSError:
         return False
     return state != "Z"
+
+
+def nap_then_echo(job: tuple[int, float]) -> int:
+    i, nap_s = job
+    time.sleep(nap_s)
+    return i
+
+
+def test_on_result_is_called_as_each_task_ends() -> None:
+    """Not when the whole map ends: task 0 is reported while task 1 still runs."""
+    t0 = time.monotonic()
+    seen: dict[int, float] = {}
+    LocalExecutor(2).map(
+        nap_then_echo,
+        [(0, 0.0), (1, 3.0)],
+        on_result=lambda i, _r: seen.setdefault(i, time.monotonic() - t0),
+    )
+    assert sorted(seen) == [0, 1]
+    assert seen[0] < seen[1] - 2
+
+
+def test_executor_flag_lists_every_kind() -> None:
+    from avlogs.cli._common import EXECUTOR_KINDS
+    from avlogs.executor import EXECUTORS
+
+    assert EXECUTOR_KINDS == EXECUTORS
+
+
+def test_ray_executor_without_ray_says_how_to_install_it(
+    monkeypatch: pytest.MonkeyPatch, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    import importlib.util
+
+    from avlogs.cli.main import main
+
+    real = importlib.util.find_spec
+    monkeypatch.setattr(
+        importlib.util, "find_spec", lambda name, *a: None if name == "ray" else real(name, *a)
+    )
+    with pytest.raises(ConfigError, match=r"pip install 'avlogs\[ray\]'"):
+        make_executor("ray", 2)
+    out = tmp_path / "sim"
+    argv = ["simulate", "--preset", "tiny", "--out", str(out), "--executor", "ray"]
+    assert main(argv) == 2
+    err = capsys.readouterr().err.splitlines()
+    assert len(err) == 1 and err[0].startswith("error: --executor ray needs Ray"), err
+    assert "pip install 'avlogs[ray]'" in err[0]
+    assert not out.exists()  # refused before anything was written
+
+
+def test_ray_address_needs_the_ray_executor(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    from avlogs.cli.main import main
+
+    with pytest.raises(ConfigError, match=r"--ray-address 10\.0\.0\.5:6379 needs --executor ray"):
+        make_executor("local", 2, address="10.0.0.5:6379")
+    out = tmp_path / "results"
+    argv = ["replay", "--run", str(tmp_path), "--out", str(out), "--ray-address", "10.0.0.5:6379"]
+    assert main(argv) == 2
+    err = capsys.readouterr().err.splitlines()
+    assert err == ["error: --ray-address 10.0.0.5:6379 needs --executor ray (the local pool has"
+                   " no address)."]  # fmt: skip
+    assert not out.exists()
+
+
+def _closed_port() -> int:
+    import socket
+
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return int(s.getsockname()[1])
+
+
+def test_an_address_where_nothing_listens_is_refused_at_once(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    """Ray itself retries for minutes and then exits the process; we check first."""
+    pytest.importorskip("ray")
+    from avlogs.cli.main import main
+    from avlogs.errors import ExecutorError
+
+    address = f"127.0.0.1:{_closed_port()}"
+    refused = f"Nothing answers at --ray-address {re.escape(address)}"
+    with pytest.raises(ExecutorError, match=refused):
+        make_executor("ray", 1, address=address)
+    out = tmp_path / "sim"
+    t0 = time.monotonic()
+    argv = ["simulate", "--out", str(out), "--executor", "ray", "--ray-address", address]
+    assert main(argv) == 2
+    assert time.monotonic() - t0 < 10
+    err = capsys.readouterr().err.splitlines()
+    assert len(err) == 1 and f"Nothing answers at --ray-address {address}" in err[0], err
+    assert not out.exists()
+
+
+@pytest.mark.parametrize(
+    "text", ["", ":", "10.0.0.5", "10.0.0.5:", ":6379", "h:0", "h:65536", "h:63a", "a b:1",
+             "ray://h:10001", "h:６３７９", "../h:1", "x" * 300 + ":1"],
+)  # fmt: skip
+def test_bad_ray_addresses_are_refused_while_parsing(
+    text: str, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    from avlogs.cli.main import main
+
+    out = tmp_path / "sim"
+    assert main(["simulate", "--out", str(out), "--executor", "ray", f"--ray-address={text}"]) == 2
+    err = capsys.readouterr().err
+    assert "argument --ray-address: expected HOST:PORT of a Ray head node" in err
+    assert not out.exists()
+
+
+@pytest.mark.parametrize("text", ["auto", "10.0.0.5:6379", "head-0.cluster.local:6379", "[::1]:1"])
+def test_good_ray_addresses_parse(text: str) -> None:
+    from avlogs.cli._common import ray_address
+
+    assert ray_address(text) == text
+
+
+def test_pipeline_hands_the_executor_to_its_task_stages(
+    monkeypatch: pytest.MonkeyPatch, tmp_path: Path
+) -> None:
+    """simulate, replay and closed loop get --executor/--ray-address; one Ray is started
+    for all of them (by the pipeline, before the first), the others get nothing."""
+    pytest.importorskip("ray")
+    import avlogs.cli.pipeline as pipeline
+    from avlogs.cli.main import main
+    from avlogs.executor import RayExecutor
+
+    calls: list[list[str]] = []
+    starts: list[int] = []
+    monkeypatch.setattr(pipeline, "run_verb_in_process", lambda argv: calls.append(list(argv)))
+    monkeypatch.setattr(RayExecutor, "start", lambda self: starts.append(len(calls)))
+    argv = ["pipeline", "--preset", "tiny", "--out", str(tmp_path / "p"), "--executor", "ray"]
+    assert main([*argv, "--workers", "3", "--quiet"]) == 0
+    by_stage = {}
+    for call in calls:
+        name = "closed-loop" if "closed-loop" in call else call[0]
+        by_stage[name] = call
+    assert set(by_stage) == {"simulate", "train", "eval", "replay", "closed-loop", "report"}
+    for name, call in by_stage.items():
+        tasks = name in {"simulate", "replay", "closed-loop"}
+        assert ("--executor" in call) == tasks, call
+        if tasks:
+            assert call[call.index("--executor") + 1] == "ray"
+            assert call[call.index("--workers") + 1] == "3"
+            assert "--ray-address" not in call  # none given: each stage the local Ray
+    assert starts == [0, 3, 4]  # before simulate, replay and closed loop

@@ -15,12 +15,18 @@ import os
 import re
 from collections.abc import Callable, Sequence
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any, Final
+
+if TYPE_CHECKING:
+    from avlogs.executor import Executor
 
 __all__ = [
+    "EXECUTOR_KINDS",
     "SEED_MAX",
+    "add_executor_flags",
     "add_verb",
     "choice_list",
+    "executor_from",
     "flags",
     "in_dir",
     "in_path",
@@ -32,11 +38,18 @@ __all__ = [
     "out_dir",
     "out_file",
     "plain",
+    "ray_address",
     "seed",
 ]
 
 #: Seeds are unsigned 32-bit integers (what every generator avlogs seeds accepts).
 SEED_MAX = 2**32 - 1
+
+#: ``--executor`` choices: :data:`avlogs.executor.EXECUTORS`, written out here so that
+#: parsing does not import the executor (a test keeps the two equal).
+EXECUTOR_KINDS: Final = ("local", "ray")
+
+_HOST = re.compile(r"[A-Za-z0-9]([A-Za-z0-9.-]{0,252})?|\[[0-9A-Fa-f:.]{2,45}\]")
 
 _ROLE = re.compile(r":[a-z]+:`~?([^`]+)`")
 
@@ -276,3 +289,61 @@ def in_dir(text: str) -> Path:
     if not path.is_dir():
         raise argparse.ArgumentTypeError(f"{path} is not a folder")
     return path
+
+
+def ray_address(text: str) -> str:
+    """An argparse type: a Ray head node's ``HOST:PORT`` (port 1-65535), or ``auto``."""
+    if text == "auto":
+        return text
+    host, sep, port = text.rpartition(":")
+    ok = bool(sep) and _HOST.fullmatch(host) is not None and port.isascii() and port.isdigit()
+    if not ok or not 0 < int(port) < 65536:
+        raise argparse.ArgumentTypeError(
+            "expected HOST:PORT of a Ray head node (e.g. 10.0.0.5:6379, as `ray start"
+            f" --head` prints it) or auto, got {text[:80]!r}"
+        )
+    return text
+
+
+def add_executor_flags(parser: argparse.ArgumentParser, what: str) -> None:
+    """Add ``--executor`` and ``--ray-address``: where ``what`` (the verb's tasks) run."""
+    parser.add_argument(
+        "--executor",
+        choices=EXECUTOR_KINDS,
+        default="local",
+        help=f"where {what} run: local (a pool of --workers processes) or ray (Ray tasks, on"
+        " a local Ray or the cluster of --ray-address; needs pip install 'avlogs[ray]')",
+    )
+    parser.add_argument(
+        "--ray-address",
+        type=ray_address,
+        default=None,
+        metavar="HOST:PORT",
+        help="with --executor ray: the head node of a running Ray cluster, or auto;"
+        " --workers tasks run at once (default: start a local Ray of --workers CPUs)",
+    )
+
+
+def executor_from(
+    args: argparse.Namespace, initializer: Callable[[], None] | None = None
+) -> Executor:
+    """The executor that ``--executor``, ``--ray-address`` and ``--workers`` name; the
+    caller closes it. A cluster is joined here, before the verb writes anything (a bad
+    address or token fails first); a local Ray starts at the first task, if any.
+
+    Raises:
+        ConfigError: ``--ray-address`` without ``--executor ray``, or Ray not installed.
+        ExecutorError: The cluster at ``--ray-address`` cannot be joined.
+    """
+    from avlogs.executor import RayExecutor, make_executor
+
+    executor = make_executor(
+        args.executor, args.workers, initializer=initializer, address=args.ray_address
+    )
+    if isinstance(executor, RayExecutor) and executor.address is not None:
+        try:
+            executor.start()
+        except BaseException:
+            executor.close()
+            raise
+    return executor

@@ -16,9 +16,17 @@ import contextlib
 import json
 import sys
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
-from avlogs.cli._common import add_verb, in_path, integer, out_dir, seed
+from avlogs.cli._common import (
+    add_executor_flags,
+    add_verb,
+    executor_from,
+    in_path,
+    integer,
+    out_dir,
+    seed,
+)
 from avlogs.cli.stages import (
     DEMO_MANIFEST,
     PIPELINE_PRESETS,
@@ -27,6 +35,9 @@ from avlogs.cli.stages import (
     run_verb_in_process,
 )
 from avlogs.errors import ConfigError
+
+if TYPE_CHECKING:
+    from avlogs.executor import Executor
 
 
 def add_parser(sub: Any) -> None:
@@ -58,8 +69,12 @@ def add_parser(sub: Any) -> None:
     )
     p.add_argument("--seed", type=seed, default=0, help="dataset seed (preset datasets)")
     p.add_argument(
-        "--workers", type=integer(1, 256), default=2, help="processes for simulation/replay"
+        "--workers",
+        type=integer(1, 256),
+        default=2,
+        help="tasks at once for simulation, the perception cache and closed loop",
     )
+    add_executor_flags(p, "those tasks")
     p.add_argument("--threads", type=integer(1, 256), default=1, help="torch threads for training")
     p.add_argument("--no-view", action="store_true", help="skip the rerun recording")
     p.add_argument("--quiet", action="store_true", help="no progress lines")
@@ -85,10 +100,28 @@ def run(args: argparse.Namespace) -> int:
 
 def _stages(args: argparse.Namespace) -> tuple[Path, Path, Path]:
     """Run (or resume) the stages; return the output folder, report page and recording."""
+    # Built first, so bad executor flags are refused before any stage runs.
+    with contextlib.closing(executor_from(args)) as shared:
+        return _run_stages(args, shared)
+
+
+def _on_executor(shared: Executor, argv: list[str]) -> None:
+    """Run a verb whose tasks go to the executor. A Ray one is started (once) here, so
+    every such stage's own executor shares it and its warm worker processes."""
+    start = getattr(shared, "start", None)
+    if callable(start):
+        start()
+    run_verb_in_process(argv)
+
+
+def _run_stages(args: argparse.Namespace, shared: Executor) -> tuple[Path, Path, Path]:
     preset = PIPELINE_PRESETS[args.preset]
     out = Path(args.out or f"runs/{args.preset}")
     ctx = Stages(out, args.quiet)
     q = ["--quiet"] if args.quiet else []
+    # Where tasks run is no input of a stage (results do not depend on it): not in keys.
+    ex = ["--executor", args.executor]
+    ex += ["--ray-address", args.ray_address] if args.ray_address is not None else []
     data = out / "data"
     manifest = args.manifest
     if manifest is None and preset["dataset"] == "manifest":
@@ -103,8 +136,8 @@ def _stages(args: argparse.Namespace) -> tuple[Path, Path, Path]:
         sim = _argv("simulate", "--preset", args.preset, "--seed", args.seed, "--out", data)
         used_manifest = data / "manifest.yaml"
         sim_key = {"preset": args.preset, "seed": args.seed}
-    sim += ["--workers", str(args.workers), *q]
-    run_stage(ctx, "simulate", sim_key, [data], lambda: run_verb_in_process(sim))
+    sim += ["--workers", str(args.workers), *ex, *q]
+    run_stage(ctx, "simulate", sim_key, [data], lambda: _on_executor(shared, sim))
     run_dir = out / "run"
     train_key = {**sim_key, "preset": args.preset}
     resume = ["--resume"] if (run_dir / "config.json").exists() else []
@@ -127,9 +160,9 @@ def _stages(args: argparse.Namespace) -> tuple[Path, Path, Path]:
     replay += _argv("--out", replay_dir, "--mode", "passive,active,random,oracle")
     replay += _argv("--threshold", preset["threshold"], "--sweep", sweep, "--workers", args.workers)
     replay += _argv("--episodes-per-grid", preset["episodes_per_grid"])
-    replay += [*_argv("--save-episodes", preset["save_episodes"]), *q]
+    replay += [*_argv("--save-episodes", preset["save_episodes"]), *ex, *q]
     results = replay_dir / "results.parquet"
-    run_stage(ctx, "replay", replay_key, [results], lambda: run_verb_in_process(replay))
+    run_stage(ctx, "replay", replay_key, [results], lambda: _on_executor(shared, replay))
     # The first episodes of each grid flown in closed loop: the report's replay fidelity.
     flown_dir, k = out / "closed-loop", preset["closed_loop_episodes"]
     flown = _argv("replay", "--run", run_dir, "--manifest", used_manifest, "--root", data)
@@ -137,10 +170,10 @@ def _stages(args: argparse.Namespace) -> tuple[Path, Path, Path]:
         "--out", flown_dir, "--mode", "passive,active", "--threshold", preset["threshold"]
     )
     flown += _argv("--episodes-per-grid", preset["episodes_per_grid"], "--only-first", k)
-    flown += [*_argv("--engine", "closed-loop", "--workers", args.workers), *q]
+    flown += [*_argv("--engine", "closed-loop", "--workers", args.workers), *ex, *q]
     flown_key = {**replay_key, "closed_loop_episodes": k}
     flown_out = [flown_dir / "results.parquet"]
-    run_stage(ctx, "closed-loop", flown_key, flown_out, lambda: run_verb_in_process(flown))
+    run_stage(ctx, "closed-loop", flown_key, flown_out, lambda: _on_executor(shared, flown))
     report_dir = out / "report"
     title = f"avlogs {args.preset} pipeline"
     report = _argv("report", replay_dir, flown_dir, "--out", report_dir)

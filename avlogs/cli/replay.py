@@ -10,12 +10,15 @@ and ``config.json`` (everything needed to reproduce) into ``--out``; with
 from __future__ import annotations
 
 import argparse
+import contextlib
 import sys
 from typing import Any, cast
 
 from avlogs.cli._common import (
+    add_executor_flags,
     add_verb,
     choice_list,
+    executor_from,
     flags,
     in_dir,
     in_path,
@@ -128,7 +131,13 @@ def add_parser(sub: Any) -> None:
         metavar="DIR",
         help="perception cache folder (default: --out/cache)",
     )
-    p.add_argument("--workers", type=integer(1, 256), default=1, help="replay processes")
+    p.add_argument(
+        "--workers",
+        type=integer(1, 256),
+        default=1,
+        help="grids perceived (cache build) or flown (closed loop) at once",
+    )
+    add_executor_flags(p, "the grids (one task each: cache build, closed loop, --no-cache)")
     p.add_argument("--threads", type=integer(1, 256), default=1, help="torch threads per process")
     p.add_argument(
         "--save-episodes",
@@ -163,6 +172,7 @@ def add_parser(sub: Any) -> None:
 
 def run(args: argparse.Namespace) -> int:
     """Replay every mode × threshold; write the results."""
+    from avlogs.models.runtime import single_thread
     from avlogs.replay.controllers import ActiveConfig
     from avlogs.replay.engine import EpisodeConfig
     from avlogs.replay.experiment import Experiment, run_experiment
@@ -199,10 +209,11 @@ def run(args: argparse.Namespace) -> int:
         base=base,
         save_episodes=args.save_episodes,
     )
-    names = "flights manifest root split checkpoint cache_dir workers threads"
+    names = "flights manifest root split checkpoint cache_dir threads"
     say = None if args.quiet else lambda text: print(text, file=sys.stderr)
     kwargs = flags(args, names) | {"progress": say}
-    result = run_experiment(args.run, experiment, args.out, **kwargs)
+    with contextlib.closing(executor_from(args, initializer=single_thread)) as executor:
+        result = run_experiment(args.run, experiment, args.out, workers=executor, **kwargs)
     if result.episodes:
         _record(list(result.episodes), result.out / "episodes" / "episodes.rrd", args.quiet)
     g = result.results.groupby(["mode", "threshold"], sort=False)

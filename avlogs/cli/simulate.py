@@ -3,13 +3,26 @@
 from __future__ import annotations
 
 import argparse
+import contextlib
 import json
 from dataclasses import replace
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
-from avlogs.cli._common import add_verb, in_path, integer, name, out_dir, seed
+from avlogs.cli._common import (
+    add_executor_flags,
+    add_verb,
+    executor_from,
+    in_path,
+    integer,
+    name,
+    out_dir,
+    seed,
+)
 from avlogs.errors import ConfigError
+
+if TYPE_CHECKING:
+    from avlogs.executor import Executor
 
 
 def add_parser(sub: Any) -> None:
@@ -40,7 +53,10 @@ def add_parser(sub: Any) -> None:
         metavar="DIR",
         help="output folder (default: runs/sim-PRESET, or the manifest's data root)",
     )
-    p.add_argument("--workers", type=integer(1, 256), default=1, help="rendering processes")
+    p.add_argument(
+        "--workers", type=integer(1, 256), default=1, help="flights rendered at once (processes)"
+    )
+    add_executor_flags(p, "the flights (one task each)")
     p.add_argument(
         "--only",
         nargs="*",
@@ -55,6 +71,12 @@ def add_parser(sub: Any) -> None:
 
 def run(args: argparse.Namespace) -> int:
     """Generate the flights; print a one-line summary."""
+    # Built first: bad executor flags are refused before anything is written.
+    with contextlib.closing(executor_from(args)) as executor:
+        return _simulate(args, executor)
+
+
+def _simulate(args: argparse.Namespace, executor: Executor) -> int:
     from avlogs.sim import (
         build_preset,
         generate_dataset,
@@ -101,7 +123,7 @@ def run(args: argparse.Namespace) -> int:
             manifest, entries=tuple(e for e in manifest.entries if e.flight_id in set(args.only))
         )
         report = generate_dataset(
-            sub, root, workers=args.workers, progress=not args.quiet, strict_sha=strict
+            sub, root, workers=executor, progress=not args.quiet, strict_sha=strict
         )
         done = {e.flight_id: e.sha256 for e in report.manifest.entries}
         full = replace(
@@ -116,7 +138,7 @@ def run(args: argparse.Namespace) -> int:
         report = generate_dataset(
             manifest,
             root,
-            workers=args.workers,
+            workers=executor,
             progress=not args.quiet,
             manifest_out=out_manifest,
             strict_sha=strict,

@@ -2,8 +2,9 @@
 
 A flight whose file already exists with the manifest's sha256 is skipped, so an
 interrupted run resumes where it stopped (files are written atomically, so a half file
-never sits under its real name). Workers are spawned processes, each building its own
-MuJoCo context; the bytes do not depend on the number of workers.
+never sits under its real name). One task per flight on an executor (spawned processes,
+or Ray workers on a cluster), each building its own MuJoCo context; the bytes do not
+depend on the number of workers or the executor.
 """
 
 from __future__ import annotations
@@ -16,7 +17,7 @@ from pathlib import Path
 from typing import TextIO
 
 from avlogs.errors import ConfigError, SimError
-from avlogs.executor import make_executor
+from avlogs.executor import Executor, make_executor
 from avlogs.io.manifest import (
     Manifest,
     ManifestEntry,
@@ -92,7 +93,7 @@ def generate_dataset(
     manifest: Manifest,
     root: str | Path,
     *,
-    workers: int = 1,
+    workers: int | Executor = 1,
     progress: bool = True,
     manifest_out: str | Path | None = None,
     strict_sha: bool = True,
@@ -103,7 +104,8 @@ def generate_dataset(
     Args:
         manifest: Flights to produce.
         root: Data root; entry paths are relative to it.
-        workers: Processes rendering in parallel (1: in this process).
+        workers: Processes rendering in parallel (1: in this process), or an
+            :class:`~avlogs.executor.Executor` (which the caller closes).
         progress: Show a progress bar on stderr.
         manifest_out: Where to save the manifest with checksums, after each flight
             (resumable); None saves nothing.
@@ -120,8 +122,11 @@ def generate_dataset(
     """
     from avlogs.sim.presets import spec_from_entry
 
-    if isinstance(workers, bool) or not isinstance(workers, int) or workers < 1:
+    if isinstance(workers, bool) or not (isinstance(workers, int) or hasattr(workers, "map")):
         raise ConfigError(f"--workers must be >= 1, got {workers}.")
+    if isinstance(workers, int) and workers < 1:
+        raise ConfigError(f"--workers must be >= 1, got {workers}.")
+    executor = make_executor("local", workers) if isinstance(workers, int) else workers
     t0 = time.perf_counter()
     base = Path(root)
     entries = list(manifest.entries)
@@ -162,7 +167,7 @@ def generate_dataset(
         finished(fid, sha)
         generated.append(fid)
 
-    make_executor("local", workers).map(_render_one, todo, on_result=done)
+    executor.map(_render_one, todo, on_result=done)
     bar.close()
     order = {e.flight_id: i for i, e in enumerate(entries)}
     generated.sort(key=order.__getitem__)

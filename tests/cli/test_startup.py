@@ -1,6 +1,6 @@
 """The command line starts without the heavy libraries; package exports load lazily.
 
-``avlogs --help``, ``--version`` and ``info`` must not import torch, pandas, OpenCV,
+``avlogs --help``, ``--version`` and ``info`` must not import torch, pandas, OpenCV, Ray,
 MuJoCo or rerun (each run in a fresh interpreter, so nothing is already loaded). The
 times themselves are measured in ``benchmarks/startup.py``, not asserted here.
 """
@@ -17,7 +17,7 @@ import pytest
 
 from avlogs import _lazy
 
-HEAVY = ("torch", "pandas", "cv2", "mujoco", "rerun", "matplotlib", "scipy")
+HEAVY = ("torch", "pandas", "cv2", "mujoco", "rerun", "matplotlib", "scipy", "ray")
 PACKAGES = ("eval", "io", "models", "perception", "replay", "report", "sim", "viz")
 
 CHECK = """
