@@ -31,8 +31,9 @@ from _harness import (  # noqa: E402
     results_dir,
 )
 
-#: Experiments (minutes long, needing a trained run) that run only when named.
-EXPERIMENTS = ("fidelity",)
+#: Experiments that run only when named: minutes long and needing a trained run
+#: (fidelity), or ~20 min the first time, rendering 23,585 frames (paper_lattice).
+EXPERIMENTS = ("fidelity", "paper_lattice")
 
 
 def scripts() -> list[Path]:

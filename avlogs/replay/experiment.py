@@ -206,7 +206,10 @@ def run_experiment(
             keep_views=experiment.save_episodes,
         )
         tables.append(table)
-        grids_by_mode.setdefault(cfg.mode, list(grids))
+        if experiment.save_episodes and cfg.mode not in grids_by_mode:
+            # Only the episodes that may be saved stay in memory (at most K per grid).
+            k = experiment.save_episodes
+            grids_by_mode[cfg.mode] = [replace(g, rows=(), episodes=g.episodes[:k]) for g in grids]
     results = pd.concat(tables, ignore_index=True)
     config = {
         "avlogs_version": __version__,

@@ -207,12 +207,27 @@ def index_path(flight_path: Path) -> Path:
     return flight_path.with_name(flight_path.name + ".viewindex.json")
 
 
+#: sha256 of the flight files hashed in this process, keyed by what identifies a file's
+#: content (a replay opens each grid once per mode and threshold: a 4,717-cell grid's
+#: 320 MB cost 250 ms a time to hash again).
+_SHA_MEMO: dict[tuple[str, int, int, int, int], str] = {}
+
+
+def _flight_sha256(path: Path) -> str:
+    st = path.stat()
+    key = (str(path.resolve()), st.st_dev, st.st_ino, st.st_size, st.st_mtime_ns)
+    sha = _SHA_MEMO.get(key)
+    if sha is None:
+        sha = _SHA_MEMO[key] = file_sha256(path)
+    return sha
+
+
 def load_or_build_view_index(
     flight: Flight, *, tolerance: float = 0.3, flight_sha256: str | None = None
 ) -> ViewIndex:
     """Reload the saved index when the flight's checksum and tolerance match; else build
     it and save it (atomically) beside the flight. A read-only folder skips the save."""
-    sha = flight_sha256 or file_sha256(flight.path)
+    sha = flight_sha256 or _flight_sha256(flight.path)
     path = index_path(flight.path)
     if path.exists():
         try:

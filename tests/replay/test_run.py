@@ -42,6 +42,14 @@ def test_view_index_of_a_real_grid(sim_flights, tmp_path):
     first = load_or_build_view_index(open_flight(copy))
     assert index_path(copy).exists()
     assert load_or_build_view_index(open_flight(copy)) == first
+    # The checksum is remembered per file identity, size and mtime: a changed file is
+    # hashed again.
+    from avlogs.io.manifest import file_sha256
+    from avlogs.replay import index as index_module
+
+    assert index_module._flight_sha256(copy) == file_sha256(copy) == first.flight_sha256
+    copy.write_bytes(copy.read_bytes() + b"x")
+    assert index_module._flight_sha256(copy) == file_sha256(copy) != first.flight_sha256
 
 
 @pytest.mark.parametrize("mode", ["passive", "active", "random", "oracle"])
