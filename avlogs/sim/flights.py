@@ -11,8 +11,11 @@ from __future__ import annotations
 
 import math
 import os
+from collections import deque
 from collections.abc import Callable, Iterator
+from concurrent.futures import Future, ThreadPoolExecutor
 from dataclasses import replace
+from functools import lru_cache, partial
 from pathlib import Path
 from typing import Any
 
@@ -45,6 +48,7 @@ from avlogs.types import (
 )
 
 __all__ = ["build_grid_spec", "generate_flight"]
+
 
 def build_grid_spec(scene: Scene, config: GridScanConfig, camera: CameraModel) -> GridSpec:
     """Return the lattice of a grid scan of ``scene`` (centre cell looks at the object)."""
@@ -86,6 +90,31 @@ def _view_rotation(
     return look_at_rotation(-fwd, np.zeros(3), roll_rad)
 
 
+@lru_cache(maxsize=4)
+def _distortion_maps(camera: CameraModel) -> tuple[npt.NDArray[Any], npt.NDArray[Any]]:
+    """Fixed-point ``cv2.remap`` maps that apply ``camera``'s distortion to a pinhole image.
+
+    Cached per camera (building them costs ~40 ms; a worker simulates many flights with
+    one camera); the arrays are read-only.
+    """
+    h, w = camera.height_px, camera.width_px
+    k = np.array(
+        [[camera.fx_px, 0, camera.cx_px], [0, camera.fy_px, camera.cy_px], [0, 0, 1]],
+        dtype=np.float64,
+    )
+    yy, xx = np.mgrid[0:h, 0:w].astype(np.float32)
+    pts = np.stack([xx.ravel(), yy.ravel()], axis=1).reshape(-1, 1, 2)
+    src = cv2.undistortPoints(pts, k, np.asarray(camera.distortion), P=k).reshape(h, w, 2)
+    map1, map2 = cv2.convertMaps(src[..., 0], src[..., 1], cv2.CV_16SC2)
+    map1.setflags(write=False)
+    map2.setflags(write=False)
+    return map1, map2
+
+
+#: Which noise-bank window a frame gets: (bank, row offset, column offset).
+_NoiseDraw = tuple[int, int, int]
+
+
 class Sensor:
     """Distortion, noise and JPEG encoding of rendered frames (one per flight)."""
 
@@ -94,21 +123,21 @@ class Sensor:
         self.sigma = float(rng.uniform(*capture.noise_sigma))
         self.rng = rng
         h, w = camera.height_px, camera.width_px
-        self._bank: npt.NDArray[np.int16] | None = None
+        # The noise bank (rounded Gaussian grey levels) split into what it adds and what
+        # it takes away, as uint8: adding one then subtracting the other with saturation
+        # equals clip(image + noise, 0, 255) exactly (one of the two is 0 at each pixel),
+        # in two SIMD passes instead of widening to int16 and back (0.1 ms, not 0.8).
+        self._noise_up: npt.NDArray[np.uint8] | None = None
+        self._noise_down: npt.NDArray[np.uint8] | None = None
         if self.sigma > 0:
-            self._bank = np.round(
+            bank = np.round(
                 rng.standard_normal((2, h + 32, w + 32, 3), dtype=np.float32) * self.sigma
             ).astype(np.int16)
+            self._noise_up = np.clip(bank, 0, 255).astype(np.uint8)
+            self._noise_down = np.negative(np.clip(bank, -255, 0)).astype(np.uint8)
         self._maps: tuple[npt.NDArray[Any], npt.NDArray[Any]] | None = None
         if capture.distort and any(camera.distortion):
-            k = np.array(
-                [[camera.fx_px, 0, camera.cx_px], [0, camera.fy_px, camera.cy_px], [0, 0, 1]],
-                dtype=np.float64,
-            )
-            yy, xx = np.mgrid[0:h, 0:w].astype(np.float32)
-            pts = np.stack([xx.ravel(), yy.ravel()], axis=1).reshape(-1, 1, 2)
-            src = cv2.undistortPoints(pts, k, np.asarray(camera.distortion), P=k).reshape(h, w, 2)
-            self._maps = cv2.convertMaps(src[..., 0], src[..., 1], cv2.CV_16SC2)
+            self._maps = _distortion_maps(camera)
         self._h, self._w = h, w
 
     def _distort(self, img: npt.NDArray[np.uint8], nearest: bool = False) -> npt.NDArray[np.uint8]:
@@ -120,21 +149,91 @@ class Sensor:
             dtype=np.uint8,
         )
 
+    def draw_noise(self) -> _NoiseDraw | None:
+        """Draw which window of the noise bank the next frame gets (from ``self.rng``)."""
+        if self._noise_up is None:
+            return None
+        k = int(self.rng.integers(0, 2))
+        oy, ox = (int(v) for v in self.rng.integers(0, 32, size=2))
+        return k, oy, ox
+
     def frame(self, rgb: npt.NDArray[np.uint8]) -> bytes:
+        """Distort, add noise (drawn from ``self.rng``) and JPEG-encode an RGB render."""
+        return self.encode(rgb, self.draw_noise())
+
+    def encode(self, rgb: npt.NDArray[np.uint8], noise: _NoiseDraw | None) -> bytes:
+        """Distort, add the noise window ``noise`` (from :meth:`draw_noise`) and JPEG-encode.
+
+        Uses no randomness, so it may run on another thread than the draws.
+        """
         bgr = self._distort(np.asarray(cv2.cvtColor(rgb, cv2.COLOR_RGB2BGR), dtype=np.uint8))
-        if self._bank is not None:
-            k = int(self.rng.integers(0, 2))
-            oy, ox = (int(v) for v in self.rng.integers(0, 32, size=2))
-            noise = self._bank[k, oy : oy + self._h, ox : ox + self._w]
-            noisy = cv2.add(bgr.astype(np.int16), noise, dtype=cv2.CV_16S)
-            bgr = np.clip(noisy, 0, 255).astype(np.uint8)
+        if noise is not None and self._noise_up is not None and self._noise_down is not None:
+            k, oy, ox = noise
+            window = np.s_[k, oy : oy + self._h, ox : ox + self._w]
+            bgr = np.asarray(cv2.add(bgr, self._noise_up[window]), dtype=np.uint8)
+            cv2.subtract(bgr, self._noise_down[window], dst=bgr)
         ok, buf = cv2.imencode(".jpg", bgr, [cv2.IMWRITE_JPEG_QUALITY, self.quality])
         if not ok:  # pragma: no cover
             raise ConfigError("JPEG encoding failed")
-        return bytes(buf.tobytes())
+        return buf.tobytes()
 
     def mask(self, mask: npt.NDArray[np.uint8]) -> bytes:
         return encode_png(self._distort(mask, nearest=True))
+
+
+class _Pipeline:
+    """Run a flight's sensor work and writes on one worker thread, in submission order.
+
+    While the worker distorts, adds noise to, JPEG-encodes and writes frame k, the caller
+    renders frame k+1: MuJoCo's render and OpenCV's remap and imencode release the GIL,
+    and Mesa's software rasteriser leaves part of a second core idle, so the sensor's
+    ~3 ms a frame mostly hide behind the render's ~20 ms. One worker runs the jobs in
+    the order they were submitted, so the writer gets the same calls in the same order
+    and writes the same bytes as inline; randomness is drawn on the caller's thread.
+    At most ``depth`` jobs wait (frames held in memory); a job's exception is raised
+    in the caller at the next submit or on leaving the ``with`` block.
+    """
+
+    def __init__(self, depth: int = 2) -> None:
+        self._pool = ThreadPoolExecutor(max_workers=1, thread_name_prefix="avlogs-sensor")
+        self._pending: deque[Future[None]] = deque()
+        self._depth = depth
+
+    def submit(self, job: Callable[[], None]) -> None:
+        """Queue ``job`` behind the others (waits while ``depth`` are queued)."""
+        while len(self._pending) >= self._depth:
+            self._pending.popleft().result()
+        self._pending.append(self._pool.submit(job))
+
+    def __enter__(self) -> _Pipeline:
+        return self
+
+    def __exit__(self, exc_type: type[BaseException] | None, *exc_info: object) -> None:
+        try:
+            if exc_type is None:  # finish every job; the first failure propagates
+                while self._pending:
+                    self._pending.popleft().result()
+        finally:
+            # On an error (Ctrl-C included) drop the queued jobs and wait for the running
+            # one, so nothing writes after the writer has aborted.
+            for job in self._pending:
+                job.cancel()
+            self._pool.shutdown(wait=True)
+
+
+def _write_frame(
+    writer: FlightWriter,
+    sensor: Sensor,
+    stamp_ns: int,
+    pose: Pose,
+    rgb: npt.NDArray[np.uint8],
+    mask: npt.NDArray[np.uint8] | None,
+    noise: _NoiseDraw | None,
+) -> None:
+    writer.add_frame(stamp_ns, sensor.encode(rgb, noise))
+    if mask is not None:
+        writer.add_mask(stamp_ns, sensor.mask(mask))
+    writer.add_pose(stamp_ns, pose)
 
 
 def _camera_for(spec: FlightSpec, camera: CameraModel) -> CameraModel:
@@ -196,7 +295,8 @@ def generate_flight(
         spec: The flight.
         path: Output ``.mcap`` file (written atomically).
         camera: Intrinsics (the Bebop 2 front camera by default).
-        on_frame: Called with the number of frames written after each frame (progress).
+        on_frame: Called with the number of frames rendered after each frame (progress;
+            the writes of the last two may still be running).
 
     Returns:
         Hex sha256 of the finished file.
@@ -236,16 +336,20 @@ def generate_flight(
         extra=extra,
     )
     out = Path(path)
-    with SceneRenderer(scene, camera) as renderer, FlightWriter(out, meta) as writer:
-
+    with (
+        SceneRenderer(scene, camera) as renderer,
+        FlightWriter(out, meta) as writer,
+        _Pipeline() as pipe,
+    ):
+        # Every write goes through the pipeline, so writes keep their order.
         def shoot(stamp_ns: int, pose: Pose) -> None:
+            mask: npt.NDArray[np.uint8] | None = None
             if spec.capture.masks:
                 rgb, mask = renderer.render_with_mask(pose)
-                writer.add_frame(stamp_ns, sensor.frame(rgb))
-                writer.add_mask(stamp_ns, sensor.mask(mask))
             else:
-                writer.add_frame(stamp_ns, sensor.frame(renderer.render(pose)))
-            writer.add_pose(stamp_ns, pose)
+                rgb = renderer.render(pose)
+            noise = sensor.draw_noise()  # here, in the order the spec's randomness has
+            pipe.submit(partial(_write_frame, writer, sensor, stamp_ns, pose, rgb, mask, noise))
 
         count = 0
         if spec.free is not None:
@@ -255,18 +359,26 @@ def generate_flight(
                 stamp = START_NS + k * period
                 if prev is not None:
                     lin, ang = _body_velocity(prev[0], pose, prev[1], az, period * 1e-9)
-                    writer.add_cmd_vel(stamp - period, lin, ang)
+                    pipe.submit(partial(writer.add_cmd_vel, stamp - period, lin, ang))
                 shoot(stamp, pose)
                 prev = (pose, az)
                 count += 1
                 if on_frame is not None:
                     on_frame(count)
             if prev is not None:  # hover command after the last frame: stop
-                writer.add_cmd_vel(START_NS + spec.free.frames * period, (0.0, 0.0, 0.0))
+                stop = START_NS + spec.free.frames * period
+                pipe.submit(partial(writer.add_cmd_vel, stop, (0.0, 0.0, 0.0)))
         else:
             assert grid is not None and spec.grid is not None
-            _scan(spec.grid, grid, camera, rng, shoot, writer, on_frame)
+            add_step = partial(_submit_step, pipe, writer)
+            _scan(spec.grid, grid, camera, rng, shoot, add_step, on_frame)
     return file_sha256(out)
+
+
+def _submit_step(
+    pipe: _Pipeline, writer: FlightWriter, stamp_ns: int, steps_x: float, steps_y: float
+) -> None:
+    pipe.submit(partial(writer.add_step, stamp_ns, steps_x, steps_y))
 
 
 def _scan(
@@ -275,7 +387,7 @@ def _scan(
     camera: CameraModel,
     rng: np.random.Generator,
     shoot: Callable[[int, Pose], None],
-    writer: FlightWriter,
+    add_step: Callable[[int, float, float], None],
     on_frame: Callable[[int], None] | None,
 ) -> None:
     rot = np.stack([grid.u_axis, grid.v_axis, np.cross(grid.u_axis, grid.v_axis)], axis=1)
@@ -288,7 +400,7 @@ def _scan(
         xs = range(-grid.half_x, grid.half_x + 1)
         for ix in xs if row % 2 == 0 else reversed(xs):
             if prev is not None:
-                writer.add_step(stamp - 1, (ix - prev[0]) * cell_steps, (iy - prev[1]) * cell_steps)
+                add_step(stamp - 1, (ix - prev[0]) * cell_steps, (iy - prev[1]) * cell_steps)
             base = np.asarray(grid.cell_position_m(ix, iy))
             for rep in range(grid.frames_per_cell):
                 pos = base

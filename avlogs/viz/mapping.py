@@ -5,22 +5,31 @@ series styles), the frames and camera poses (sent as columns, a batch at a time)
 recomputed perception layers (:mod:`avlogs.viz.layers`) and what is drawn beside the
 frames (:mod:`avlogs.viz.overlays`). An episode is read once, with
 :func:`avlogs.io.episode.read_episode`. Entity paths are in :mod:`avlogs.viz.entities`.
+
+Frames and poses come from one pass over the log (:func:`_iter_images`): they share its
+chunks, so :meth:`~avlogs.io.Flight.iter_frames`, which reads every pose before the
+first frame, would read the file twice. The camera poses are matched to the frames with
+the same rule (:func:`avlogs.io.match_pose`) once the pass is over and sent then; rerun
+orders rows by their time columns, not by when they were sent.
 """
 
 from __future__ import annotations
 
 import math
-from collections.abc import Callable
-from dataclasses import dataclass
+from collections.abc import Callable, Iterator
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Final
 
 import numpy as np
 
-from avlogs.errors import ViewError
+from avlogs.errors import LogFormatError, ViewError
 from avlogs.io import Flight
 from avlogs.io import schema as s
 from avlogs.io.episode import EPISODE_TOPICS, EpisodeLog, read_episode
+from avlogs.io.poses import PoseTrack, match_pose
+from avlogs.io.reader import POSE_TYPES
+from avlogs.io.stamps import ns_from_stamp
 from avlogs.types import BEBOP2_CAMERA, CameraModel, FlightKind, Pose
 from avlogs.viz import entities as e
 from avlogs.viz._rerun import import_rerun
@@ -111,7 +120,67 @@ class _Queued:
     step: int
     log_time_ns: int
     data: bytes
-    pose: Pose | None
+
+
+@dataclass(slots=True)
+class _PoseRows:
+    """The poses of one topic as read, in log-time order (what ``Flight.read_poses`` reads)."""
+
+    topic: str
+    stamps_ns: list[int] = field(default_factory=list)
+    positions_m: list[tuple[float, float, float]] = field(default_factory=list)
+    orientations_xyzw: list[tuple[float, float, float, float]] = field(default_factory=list)
+
+    def add(self, msg: Any) -> None:
+        # PoseStamped has .pose.position; nav_msgs/Odometry has .pose.pose.position.
+        p = msg.pose.pose if hasattr(msg.pose, "pose") else msg.pose
+        self.stamps_ns.append(ns_from_stamp(msg.header.stamp))
+        self.positions_m.append((p.position.x, p.position.y, p.position.z))
+        self.orientations_xyzw.append(
+            (p.orientation.x, p.orientation.y, p.orientation.z, p.orientation.w)
+        )
+
+    def track(self, flight: Flight) -> PoseTrack:
+        """The pose track, as ``Flight.read_poses`` builds it.
+
+        Raises:
+            LogFormatError: The stamps go backwards.
+        """
+        return PoseTrack.build(
+            self.stamps_ns,
+            self.positions_m,
+            self.orientations_xyzw,
+            topic=self.topic,
+            source=str(flight.path),
+        )
+
+
+def _iter_images(
+    flight: Flight, image_topic: str, poses: _PoseRows | None
+) -> Iterator[tuple[int, int, int, bytes]]:
+    """Yield ``(index, log_time_ns, stamp_ns, data)`` of every frame on ``image_topic``
+    (as ``Flight.iter_frames(decode=False)`` does), collecting ``poses.topic`` into
+    ``poses`` in the same pass.
+
+    Raises:
+        LogFormatError: The pose topic is not of a pose type, or the file is damaged.
+    """
+    topics = [image_topic]
+    if poses is not None:
+        info = flight.summary.topic(poses.topic)
+        if info is not None and info.msgtype not in POSE_TYPES:
+            raise LogFormatError(
+                f"Pose topic {poses.topic!r} in {flight.path} has type {info.msgtype!r};"
+                f" expected one of {list(POSE_TYPES)}. Pass --pose-topic with a pose topic."
+            )
+        topics.append(poses.topic)
+    index = 0
+    for topic, log_time_ns, msg in flight.iter_messages(topics):
+        if topic == image_topic:
+            yield index, log_time_ns, ns_from_stamp(msg.header.stamp), msg.data.tobytes()
+            index += 1
+        elif poses is not None:
+            poses.add(msg)
 
 
 class _FlightLogger:
@@ -205,44 +274,48 @@ class _FlightLogger:
         self.rec.log(e.LOG, self.rr.TextLog(text, level=level))
 
     # -- per frame -------------------------------------------------------------------
-    def add_frame(self, step: int, log_time_ns: int, data: bytes, pose: Pose | None) -> None:
-        """Queue a frame (and its camera pose) for the next columnar send."""
-        self.batch.append(_Queued(step, log_time_ns, data, pose))
+    def add_frame(self, step: int, log_time_ns: int, data: bytes) -> None:
+        """Queue a frame for the next columnar send."""
+        self.batch.append(_Queued(step, log_time_ns, data))
         if len(self.batch) >= _BATCH_FRAMES:
             self.send_frames()
 
-    def _indexes(self, rows: list[_Queued]) -> list[Any]:
-        times = np.array([r.log_time_ns for r in rows], dtype="datetime64[ns]")
+    def _indexes(self, steps: list[int], log_times_ns: list[int]) -> list[Any]:
         return [
-            self.rr.TimeColumn(e.TIMELINE_STEP, sequence=[r.step for r in rows]),
-            self.rr.TimeColumn(e.TIMELINE_TIME, timestamp=times),
+            self.rr.TimeColumn(e.TIMELINE_STEP, sequence=steps),
+            self.rr.TimeColumn(
+                e.TIMELINE_TIME, timestamp=np.array(log_times_ns, dtype="datetime64[ns]")
+            ),
         ]
 
     def send_frames(self) -> None:
-        """Send the queued frames and poses as columns (far cheaper than a log per row)."""
+        """Send the queued frames as columns (far cheaper than a log per row)."""
         if not self.batch:
             return
-        rr, rec = self.rr, self.rec
-        rec.send_columns(
+        rr, batch = self.rr, self.batch
+        self.rec.send_columns(
             e.RGB,
-            indexes=self._indexes(self.batch),
+            indexes=self._indexes([b.step for b in batch], [b.log_time_ns for b in batch]),
             columns=rr.EncodedImage.columns(
-                blob=[b.data for b in self.batch],
-                media_type=[_media_type(b.data) for b in self.batch],
-                draw_order=np.full(len(self.batch), -20.0, dtype=np.float32),
+                blob=[b.data for b in batch],
+                media_type=[_media_type(b.data) for b in batch],
+                draw_order=np.full(len(batch), -20.0, dtype=np.float32),
             ),
         )
-        posed = [(b, b.pose) for b in self.batch if b.pose is not None]
-        if posed:
-            rec.send_columns(
-                e.CAMERA,
-                indexes=self._indexes([b for b, _ in posed]),
-                columns=rr.Transform3D.columns(
-                    translation=np.array([p.position_m for _, p in posed], dtype=np.float64),
-                    quaternion=np.array([p.orientation_xyzw for _, p in posed], dtype=np.float64),
-                ),
-            )
-        self.batch.clear()
+        self.batch = []
+
+    def send_poses(self, steps: list[int], log_times_ns: list[int], poses: list[Pose]) -> None:
+        """Send the camera pose of each logged frame as ``Transform3D`` columns."""
+        if not poses:
+            return
+        self.rec.send_columns(
+            e.CAMERA,
+            indexes=self._indexes(steps, log_times_ns),
+            columns=self.rr.Transform3D.columns(
+                translation=np.array([p.position_m for p in poses], dtype=np.float64),
+                quaternion=np.array([p.orientation_xyzw for p in poses], dtype=np.float64),
+            ),
+        )
 
 
 def _missing(flight: Flight, config: ViewConfig, episode: EpisodeLog | None) -> list[str]:
@@ -327,31 +400,43 @@ def log_flight(
         if warn is not None:
             warn(text)
 
-    positions: list[tuple[float, float, float]] = []
     steps = perceived = 0
     last = (0, first_ns)
-    pose_topic = cfg.pose_topic if flight.summary.topic(cfg.pose_topic) else None
-    for frame in flight.iter_frames(
-        image_topic=cfg.image_topic, pose_topic=pose_topic, decode=False
-    ):
-        i = frame.index
+    poses = _PoseRows(cfg.pose_topic) if flight.summary.topic(cfg.pose_topic) else None
+    # Per frame: (index, log time, stamp), the poses matched once the pass is over.
+    shots: list[tuple[int, int, int]] = []
+    for i, log_time_ns, stamp_ns, data in _iter_images(flight, cfg.image_topic, poses):
         # Records belong to the latest frame at or before their time: those before this
-        # frame complete the previous step.
-        if i > 0:
-            e.set_time(rec, *last)
-        drawn.flush(frame.log_time_ns, last[0], complete=i > 0)
-        last = (i, frame.log_time_ns)
-        if frame.pose is not None:
-            positions.append(frame.pose.position_m)
+        # frame complete the previous step. (Nothing to draw: no time to set either.)
+        if not drawn.idle:
+            if i > 0:
+                e.set_time(rec, *last)
+            drawn.flush(log_time_ns, last[0], complete=i > 0)
+        last = (i, log_time_ns)
+        shots.append((i, log_time_ns, stamp_ns))
         if i % cfg.every:
             continue
-        lg.add_frame(i, frame.log_time_ns, frame.data, frame.pose)
+        lg.add_frame(i, log_time_ns, data)
         steps += 1
         if cfg.perception:
-            e.set_time(rec, i, frame.log_time_ns)
-            log_layers(rr, rec, build_layers(frame.data, camera, cfg))
+            e.set_time(rec, i, log_time_ns)
+            log_layers(rr, rec, build_layers(data, camera, cfg))
             perceived += 1
     lg.send_frames()
+    positions: list[tuple[float, float, float]] = []
+    if poses is not None:
+        track = poses.track(flight)
+        sent: tuple[list[int], list[int], list[Pose]] = ([], [], [])
+        for i, log_time_ns, stamp_ns in shots:
+            pose, _ = match_pose(track, stamp_ns)
+            if pose is None:
+                continue
+            positions.append(pose.position_m)
+            if i % cfg.every == 0:
+                sent[0].append(i)
+                sent[1].append(log_time_ns)
+                sent[2].append(pose)
+        lg.send_poses(*sent)
     e.set_time(rec, *last)
     drawn.flush(math.inf, last[0], complete=True)
     e.set_time(rec, *last)

@@ -112,6 +112,11 @@ class OverlayLogger:
         self.class_paths: dict[str, str] = {}
         self.next_record = 0
 
+    @property
+    def idle(self) -> bool:
+        """Whether no :meth:`flush` can log anything more (no records left, nothing to clear)."""
+        return self.next_record >= len(self.overlays.steps) and not self.drawn
+
     def flush(self, until_ns: float, step: int, complete: bool) -> None:
         """Log the records before ``until_ns`` at ``step``; with ``complete``, clear the
         per-step entities the step did not draw (so the last one does not linger)."""

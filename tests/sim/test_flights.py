@@ -2,13 +2,14 @@
 
 from __future__ import annotations
 
+import threading
 from pathlib import Path
 
 import numpy as np
 import pytest
 
 from avlogs.errors import ConfigError
-from avlogs.io import decode_image, open_flight, schema
+from avlogs.io import decode_image, file_sha256, open_flight, schema
 from avlogs.sim import (
     FlightSpec,
     FreeFlightConfig,
@@ -17,8 +18,10 @@ from avlogs.sim import (
     build_preset,
     cell_of_pose,
     generate_dataset,
+    generate_flight,
     load_manifest,
 )
+from avlogs.sim.flights import Sensor
 from avlogs.types import BEBOP2_CAMERA, FlightKind, FlightSource, Split
 
 
@@ -129,3 +132,46 @@ def test_spec_checks() -> None:
     with pytest.raises(ConfigError, match="step_multiple"):
         GridScanConfig(step_multiple=0)
     assert np.isclose(GridScanConfig().half_cells, (22, 13)).all()
+
+
+def _small_grid() -> FlightSpec:
+    """A 5x3-cell grid scan (15 frames) with masks."""
+    grid = GridScanConfig(step_multiple=4, extent_px=(80.0, 40.0))
+    return FlightSpec("small", "mug", 0, 1, FlightKind.GRID_SCAN, Split.TEST, 2, grid=grid)
+
+
+def _sensor_threads() -> list[str]:
+    return [t.name for t in threading.enumerate() if t.name.startswith("avlogs-sensor")]
+
+
+def test_a_frame_failing_on_the_sensor_thread_leaves_nothing(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    encode = Sensor.encode
+    calls: list[int] = []
+
+    def failing(self: Sensor, rgb: np.ndarray, noise: tuple[int, int, int] | None) -> bytes:
+        calls.append(1)
+        if len(calls) == 3:
+            raise RuntimeError("sensor failed on frame 3")
+        return encode(self, rgb, noise)
+
+    monkeypatch.setattr(Sensor, "encode", failing)
+    path = tmp_path / "small.mcap"
+    with pytest.raises(RuntimeError, match="sensor failed on frame 3"):
+        generate_flight(_small_grid(), path)
+    assert list(tmp_path.iterdir()) == [] and _sensor_threads() == []
+
+
+def test_ctrl_c_while_rendering_leaves_nothing(tmp_path: Path) -> None:
+    def interrupt(count: int) -> None:
+        if count == 4:
+            raise KeyboardInterrupt
+
+    path = tmp_path / "small.mcap"
+    with pytest.raises(KeyboardInterrupt):
+        generate_flight(_small_grid(), path, on_frame=interrupt)
+    assert list(tmp_path.iterdir()) == [] and _sensor_threads() == []
+    seen: list[int] = []
+    digest = generate_flight(_small_grid(), path, on_frame=seen.append)
+    assert seen == list(range(1, 16)) and digest == file_sha256(path)

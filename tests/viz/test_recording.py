@@ -8,14 +8,15 @@ import sys
 from dataclasses import replace
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 from avlogs.errors import LogFormatError, ViewError
-from avlogs.io import FlightWriter, open_flight, schema
+from avlogs.io import FlightWriter, encode_jpeg, open_flight, schema
 from avlogs.types import FlightKind, FlightMeta, FlightSource, Pose
 from avlogs.viz import ViewConfig, entities, log_flight, record_flights, viewer_available
 from avlogs.viz import sinks as sinks_mod
-from tests.viz.conftest import read_rrd, verify
+from tests.viz.conftest import read_rows, read_rrd, verify
 
 E = entities
 
@@ -285,3 +286,71 @@ def test_an_episode_without_moves_is_not_missing_perception_data(sim_flights, tm
     verify(res.out)
     assert not any("without perception data" in w for w in warned), warned
     assert res.recordings[0].missing == ()
+
+
+_JPEG = encode_jpeg(np.full((48, 64, 3), 128, dtype=np.uint8))
+
+
+def _posed_flight(path: Path, backwards: bool = False) -> Path:
+    """Frames with poses a few ms off their stamps, logged late, with a gap of frames that
+    have no pose within tolerance (interpolated, nearest and no pose all occur)."""
+    from avlogs.io.messages import build_pose_stamped
+
+    meta = FlightMeta("posed", "box", FlightKind.FREE_FLIGHT, FlightSource.SIM)
+    period = 33_333_333
+    with FlightWriter(path, meta) as w:
+        late: list[tuple[int, Pose]] = []
+        for i in range(24):
+            t = 10**18 + i * period
+            w.add_frame(t, _JPEG)
+            if i % 3 != 2 and not 10 <= i <= 15:
+                z = 0.1 * i / math.sqrt(1 + 0.01 * i * i)
+                late.append((t + 5_000_000, Pose((0.01 * i, 0.002 * i, -1.0), (0.0, 0.0, z, 1.0))))
+            if len(late) >= 3:  # logged after later frames
+                if backwards:
+                    late.reverse()
+                for stamp, pose in late:
+                    w.add_message(
+                        schema.TOPIC_POSE,
+                        schema.TYPE_POSE_STAMPED,
+                        build_pose_stamped(stamp, pose),
+                        t + 1,
+                    )
+                late = []
+    return path
+
+
+def test_camera_poses_are_the_readers_matched_poses(tmp_path):
+    """One pass reads frames and poses; the poses logged are iter_frames' matched poses."""
+
+    path = _posed_flight(tmp_path / "posed.mcap")
+    frames = list(open_flight(path).iter_frames(decode=False))
+    assert any(f.pose is None for f in frames)  # some have no pose within tolerance
+    assert any(f.pose_dt_ns not in (None, 0) for f in frames)  # some interpolated
+    res = record_flights([path], tmp_path / "p.rrd", ViewConfig(perception=False, every=2))
+    verify(res.out)
+    posed = [f for f in frames if f.pose is not None]
+    logged = [f for f in posed if f.index % 2 == 0]
+    rows = read_rows(res.out, "/" + E.CAMERA, "Transform3D:translation")
+    assert [step for step, _ in rows] == [f.index for f in logged]
+    f32 = np.float32
+    assert [v for _, (v,) in rows] == [list(f32(f.pose.position_m)) for f in logged]
+    rows = read_rows(res.out, "/" + E.CAMERA, "Transform3D:quaternion")
+    assert [v for _, (v,) in rows] == [list(f32(f.pose.orientation_xyzw)) for f in logged]
+    ((_, (strip,)),) = read_rows(res.out, "/" + E.TRAJECTORY, "LineStrips3D:strips")
+    assert strip == [list(f32(f.pose.position_m)) for f in posed]
+
+
+def test_bad_pose_topics(tmp_path):
+    path = _posed_flight(tmp_path / "back.mcap", backwards=True)
+    with pytest.raises(LogFormatError, match=r"Pose topic '/camera/pose' in .*back\.mcap has non"):
+        record_flights([path], tmp_path / "x.rrd")
+    cfg = ViewConfig(pose_topic=schema.TOPIC_IMAGE, perception=False)
+    with pytest.raises(
+        LogFormatError,
+        match=r"Pose topic '/camera/image/compressed' in .*back\.mcap has type 'sensor_msgs/msg/"
+        r"CompressedImage'; expected one of \['geometry_msgs/msg/PoseStamped', 'nav_msgs/msg/"
+        r"Odometry'\]\. Pass --pose-topic",
+    ):
+        record_flights([path], tmp_path / "x.rrd", cfg)
+    assert not (tmp_path / "x.rrd").exists()
