@@ -5,6 +5,15 @@ full path (render, distortion, noise, JPEG, MCAP write, bookkeeping) through
 ``generate_flight``, takes medians, prints a table and writes
 ``benchmarks/results/sim_render.json``. Run: ``.venv/bin/python benchmarks/sim_render.py
 [--quick]``.
+
+What ours adds per 856x480 frame (cProfile, 2 cores): remap ~1.3 ms and JPEG encode
+~1.2 ms (the product's distortion and format), noise 0.1 ms, CDR + MCAP writes ~0.4 ms,
+and per flight ~0.25 s of set-up (GL context and scene upload 0.14 s, noise bank 0.06 s,
+sha256). Run inline that is ~1.24x the bare render; ``generate_flight`` runs the frame's
+sensor work and writes on a second thread while the next frame renders (Mesa's renderer
+uses ~1.7 of 2 cores), which brings it to ~1.1-1.16x on an idle machine. With both cores
+busy (two simulate workers, or other load) the overlap buys nothing and the ratio tends
+to the inline figure.
 """
 
 from __future__ import annotations
