@@ -26,12 +26,11 @@ it (``.render.json``): a run that finds them reuses them and reports the render 
 recorded then. ``--quick`` (the smoke test of ``make test``) runs the same pipeline on an
 11 x 7-cell lattice of one class and a 5 x 3 one, into the harness's results folder.
 
-This is an experiment, not part of ``make bench``'s default set (``EXPERIMENTS`` in
-``run_all.py``): the first run takes ~22 min on 2 cores, 19 of them rendering the five
-grids (23,585 frames with masks, 1.1 GB); a run that finds them cached ~2 min. Run
-``.venv/bin/python benchmarks/paper_lattice.py [--workers 2] [--episodes 200]`` or
-``benchmarks/run_all.py paper_lattice``. Results: ``results/paper_lattice.json``;
-docs/sim.md quotes them.
+It is part of ``make bench``: the first run takes ~22 min on 2 cores, 19 of them
+rendering the five grids (23,585 frames with masks, 1.1 GB, kept for later runs); a run
+that finds them cached ~2 min. Alone: ``.venv/bin/python benchmarks/paper_lattice.py
+[--workers 2] [--episodes 200]`` or ``benchmarks/run_all.py paper_lattice``. Results:
+``results/paper_lattice.json``; docs/sim.md quotes them.
 """
 
 from __future__ import annotations

@@ -31,9 +31,10 @@ from _harness import (  # noqa: E402
     results_dir,
 )
 
-#: Experiments that run only when named: minutes long and needing a trained run
-#: (fidelity), or ~20 min the first time, rendering 23,585 frames (paper_lattice).
-EXPERIMENTS = ("fidelity", "paper_lattice")
+#: Experiments that run only when named: minutes long and needing a trained run.
+#: (paper_lattice is in the default set: ~22 min the first time, rendering 23,585
+#: frames it then keeps, ~2 min after.)
+EXPERIMENTS = ("fidelity",)
 
 
 def scripts() -> list[Path]:
