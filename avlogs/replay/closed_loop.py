@@ -30,7 +30,6 @@ from avlogs.errors import ReplayError
 from avlogs.io import Flight
 from avlogs.replay.controllers import Move
 from avlogs.replay.engine import Episode, Landing, OffGridRule, run_episode
-from avlogs.replay.index import load_or_build_view_index
 from avlogs.replay.views import ViewPerceiver, ViewPerception
 from avlogs.types import CameraModel, GridSpec
 
@@ -216,8 +215,8 @@ def fly_grid(
         episode_row,
         episode_seed,
         make_controller,
+        open_grid,
         start_cells,
-        true_class_index,
     )
 
     if spec is None:
@@ -225,13 +224,7 @@ def fly_grid(
             f"{flight.path} cannot be flown in closed loop: no flight spec to rebuild its"
             " scene from (closed loop needs a simulated grid scan of a manifest)."
         )
-    index = load_or_build_view_index(flight, tolerance=config.tolerance)
-    true_idx = true_class_index(index, perceiver.class_names, flight.path)
-    camera = flight.meta.camera if flight.meta else None
-    if camera is None:
-        raise ReplayError(f"{flight.path} has no camera model in its metadata.")
-    camera.require_intrinsics(f"Replaying {flight.path}")  # steps are pixels of this camera
-    perceiver = perceiver.for_frames((camera.height_px, camera.width_px))
+    index, true_idx, camera, perceiver = open_grid(flight, perceiver, config.tolerance)
     plane = FlightPlane(index.grid, camera)
     views = RenderedViews(plane, spec, perceiver)
     centre = (camera.cx_px, camera.cy_px)

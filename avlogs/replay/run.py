@@ -41,7 +41,7 @@ from avlogs.replay.views import (
     ViewSource,
     load_or_build_table,
 )
-from avlogs.types import FlightKind
+from avlogs.types import CameraModel, FlightKind
 
 __all__ = [
     "MODES",
@@ -221,6 +221,25 @@ def true_class_index(index: ViewIndex, class_names: Sequence[str], path: Path) -
     return list(class_names).index(index.label)
 
 
+def open_grid(
+    flight: Flight, perceiver: ViewPerceiver, tolerance: float
+) -> tuple[ViewIndex, int, CameraModel, ViewPerceiver]:
+    """What both engines need of a grid: its view index, the true class index, its camera
+    (with intrinsics: steps are pixels of it) and the perceiver at its frames' decode scale.
+
+    Raises:
+        ReplayError: The model lacks the grid's class, or the flight has no camera model.
+        ConfigError: The camera's intrinsics are unknown.
+    """
+    index = load_or_build_view_index(flight, tolerance=tolerance)
+    true_idx = true_class_index(index, perceiver.class_names, flight.path)
+    camera = flight.meta.camera if flight.meta else None
+    if camera is None:
+        raise ReplayError(f"{flight.path} has no camera model in its metadata.")
+    camera.require_intrinsics(f"Replaying {flight.path}")
+    return index, true_idx, camera, perceiver.for_frames((camera.height_px, camera.width_px))
+
+
 def replay_grid(
     flight: Flight,
     perceiver: ViewPerceiver,
@@ -241,13 +260,7 @@ def replay_grid(
         from avlogs.replay.closed_loop import fly_grid
 
         return fly_grid(flight, perceiver, config, spec, keep_views=keep_views)
-    index = load_or_build_view_index(flight, tolerance=config.tolerance)
-    true_idx = true_class_index(index, perceiver.class_names, flight.path)
-    camera = flight.meta.camera if flight.meta else None
-    if camera is None:
-        raise ReplayError(f"{flight.path} has no camera model in its metadata.")
-    camera.require_intrinsics(f"Replaying {flight.path}")  # steps are pixels of this camera
-    perceiver = perceiver.for_frames((camera.height_px, camera.width_px))
+    index, true_idx, camera, perceiver = open_grid(flight, perceiver, config.tolerance)
     centre = (camera.cx_px, camera.cy_px)
     px = (index.grid.cell_shift_px(camera.fx_px), index.grid.cell_shift_px(camera.fy_px))
     views: ViewSource
