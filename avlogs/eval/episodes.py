@@ -2,10 +2,14 @@
 
 Episodes started on one grid are not independent: they share the grid's views and
 often converge to the same few cells (DESIGN.md section 8), so a Wilson interval over
-episodes is far too narrow. The intervals here are **cluster bootstrap** intervals:
-flights (grid scans) are resampled with replacement, all episodes of a drawn flight come
-along, and the statistic is recomputed (percentile interval, seeded). The comparison of
-two modes is paired by flight: each bootstrap draw takes the same flights for both.
+episodes is far too narrow. The intervals here come from :mod:`avlogs.eval.stats`: a
+**cluster bootstrap** stratified by class, in which flights (grid scans) are resampled
+with replacement within each true class, all episodes of a drawn flight come along, and
+the accuracy is recomputed (percentile interval, seeded). The draws depend only on the
+flights, their classes, ``n_boot`` and ``seed``, so :func:`summarise` and
+:func:`threshold_sweep` give the same interval for the same episodes. The comparison of
+two modes is paired by flight: each draw takes the same flights for both. With a
+single flight the interval is undefined, ``(nan, nan)``.
 
 Tables have the columns of :data:`avlogs.replay.run.RESULT_COLUMNS`: ``flight``,
 ``label``, ``predicted``, ``correct``, ``decided``, ``moves``, ``path_px``,
@@ -24,6 +28,16 @@ from numpy.typing import NDArray
 
 from avlogs.errors import EvalError
 from avlogs.eval.metrics import accuracy, confusion_matrix
+from avlogs.eval.stats import (
+    DEFAULT_LEVEL,
+    DEFAULT_N_BOOT,
+    Clusters,
+    build_clusters,
+    check_bootstrap_args,
+    difference_interval,
+    percentile_interval,
+    ratio_interval,
+)
 
 __all__ = [
     "REQUIRED_COLUMNS",
@@ -113,43 +127,59 @@ def results_confusion(table: pd.DataFrame, class_names: Sequence[str]) -> NDArra
     return confusion_matrix(y_true, y_pred, len(class_names))
 
 
-def _clusters(table: pd.DataFrame) -> list[NDArray[np.int64]]:
-    codes, _ = pd.factorize(table["flight"], sort=True)
-    order = np.argsort(codes, kind="stable")
-    bounds = np.flatnonzero(np.diff(codes[order])) + 1
-    return [np.asarray(g, dtype=np.int64) for g in np.split(order, bounds)]
+def _clusters(table: pd.DataFrame) -> Clusters:
+    """Flights of ``table`` as clusters, each in the stratum of its true class."""
+    return build_clusters(table["flight"].to_numpy(), table["label"].to_numpy())
+
+
+def _correct(table: pd.DataFrame) -> NDArray[np.float64]:
+    return table["correct"].to_numpy(dtype=bool).astype(np.float64)
 
 
 def cluster_bootstrap(
     table: pd.DataFrame,
-    statistic: Callable[[pd.DataFrame], float],
+    statistic: Callable[[pd.DataFrame], float] | None = None,
     *,
-    n_boot: int = 2000,
+    n_boot: int = DEFAULT_N_BOOT,
     seed: int = 0,
-    level: float = 0.95,
+    level: float = DEFAULT_LEVEL,
 ) -> tuple[float, float]:
-    """Percentile interval of ``statistic`` with flights resampled with replacement.
+    """Percentile interval of a statistic, flights resampled within their true class.
+
+    Args:
+        table: Results rows (one per episode, or one per frame with ``flight`` and
+            ``label``).
+        statistic: ``None`` for the accuracy (share of ``correct`` rows), computed for
+            all draws at once; any other function of a table is recomputed on each
+            draw's rows (slow; the same draws).
+        n_boot: Number of draws.
+        seed: Seed of the draws.
+        level: Coverage.
 
     Returns:
-        ``(low, high)``; with a single flight the interval collapses to the estimate
-        (one grid tells nothing about grid-to-grid variation).
+        ``(low, high)``; ``(nan, nan)`` with a single flight (one grid tells nothing
+        about grid-to-grid variation).
+
+    Raises:
+        EvalError: A table without the results columns or rows, or bad bootstrap
+            arguments.
     """
     t = _check_table(table)
-    if n_boot < 1 or not 0 < level < 1:
-        raise EvalError(f"Need n_boot >= 1 and 0 < level < 1, got {n_boot}, {level}.")
+    check_bootstrap_args(n_boot, level, seed)
     groups = _clusters(t)
-    rng = np.random.default_rng(seed)
+    weights = groups.weights(n_boot=n_boot, seed=seed)
+    if statistic is None:
+        num, den = groups.sums(_correct(t)), groups.sums(np.ones(len(t)))
+        return ratio_interval(weights, num, den, level=level)
+    if len(groups) < 2:
+        return float("nan"), float("nan")
+    order = np.argsort(groups.codes, kind="stable")
+    rows_of = np.split(order, np.cumsum(np.bincount(groups.codes, minlength=len(groups)))[:-1])
     stats = np.empty(n_boot)
-    for b in range(n_boot):
-        pick = rng.integers(0, len(groups), len(groups))
-        rows = np.concatenate([groups[i] for i in pick])
-        stats[b] = statistic(t.iloc[rows])
-    alpha = (1 - level) / 2
-    return float(np.quantile(stats, alpha)), float(np.quantile(stats, 1 - alpha))
-
-
-def _accuracy(t: pd.DataFrame) -> float:
-    return float(np.mean(t["correct"].to_numpy(dtype=bool)))
+    for b in range(n_boot):  # an arbitrary statistic needs its rows; accuracy does not
+        picked = np.repeat(np.arange(len(groups)), weights[b])
+        stats[b] = statistic(t.iloc[np.concatenate([rows_of[i] for i in picked])])
+    return percentile_interval(stats, level=level, n_clusters=len(groups))
 
 
 @dataclass(frozen=True, slots=True)
@@ -171,9 +201,22 @@ class ModeSummary:
 
 
 def summarise(
-    table: pd.DataFrame, class_names: Sequence[str], *, n_boot: int = 2000, seed: int = 0
+    table: pd.DataFrame,
+    class_names: Sequence[str],
+    *,
+    n_boot: int = DEFAULT_N_BOOT,
+    seed: int = 0,
+    level: float = DEFAULT_LEVEL,
 ) -> ModeSummary:
-    """Accuracy (with a flight-bootstrap CI), decided share, moves, replay fidelity."""
+    """Accuracy (with a flight-bootstrap CI), decided share, moves, replay fidelity.
+
+    The interval is :func:`cluster_bootstrap`'s for the accuracy (flights resampled
+    within their class; ``(nan, nan)`` with one flight).
+
+    Raises:
+        EvalError: A table without the results columns or rows, a class not among
+            ``class_names``, or bad bootstrap arguments.
+    """
     t = _check_table(table)
     acc = float(accuracy(results_confusion(t, class_names)))
     decided = t["decided"].to_numpy(dtype=bool)
@@ -187,7 +230,7 @@ def summarise(
         episodes=len(t),
         flights=int(t["flight"].nunique()),
         accuracy=acc,
-        accuracy_ci=cluster_bootstrap(t, _accuracy, n_boot=n_boot, seed=seed),
+        accuracy_ci=cluster_bootstrap(t, n_boot=n_boot, seed=seed, level=level),
         decided_share=float(decided.mean()),
         accuracy_decided=float(t["correct"].to_numpy(dtype=bool)[decided].mean())
         if decided.any()
@@ -212,38 +255,58 @@ def summary_row(summary: ModeSummary) -> dict[str, str | int | float]:
 
 
 def paired_difference(
-    a: pd.DataFrame, b: pd.DataFrame, *, n_boot: int = 2000, seed: int = 0, level: float = 0.95
+    a: pd.DataFrame,
+    b: pd.DataFrame,
+    *,
+    n_boot: int = DEFAULT_N_BOOT,
+    seed: int = 0,
+    level: float = DEFAULT_LEVEL,
 ) -> tuple[float, tuple[float, float]]:
     """Accuracy of ``a`` minus accuracy of ``b``, with a paired flight-bootstrap CI.
 
     Both tables must cover the same flights (e.g. active and passive replays of the
-    same grids); each bootstrap draw resamples flights once for both.
+    same grids); each draw resamples flights (within their class) once for both.
+
+    Returns:
+        The difference and its interval; ``(nan, nan)`` with a single flight.
+
+    Raises:
+        EvalError: A table :func:`summarise` would reject, tables over different
+            flights, or bad bootstrap arguments.
     """
     ta, tb = _check_table(a, "first table"), _check_table(b, "second table")
+    check_bootstrap_args(n_boot, level, seed)
     fa, fb = sorted(ta["flight"].unique()), sorted(tb["flight"].unique())
     if fa != fb:
         raise EvalError(
             f"The two results cover different flights ({len(fa)} vs {len(fb)}); compare"
             " replays of the same grids."
         )
-    ga = ta.groupby("flight")["correct"].agg(["sum", "count"]).loc[fa].to_numpy(dtype=float)
-    gb = tb.groupby("flight")["correct"].agg(["sum", "count"]).loc[fa].to_numpy(dtype=float)
-    diff = ga[:, 0].sum() / ga[:, 1].sum() - gb[:, 0].sum() / gb[:, 1].sum()
-    rng = np.random.default_rng(seed)
-    n = len(fa)
-    stats = np.empty(n_boot)
-    for i in range(n_boot):
-        pick = rng.integers(0, n, n)
-        sa, sb = ga[pick].sum(axis=0), gb[pick].sum(axis=0)
-        stats[i] = sa[0] / sa[1] - sb[0] / sb[1]
-    alpha = (1 - level) / 2
-    return float(diff), (float(np.quantile(stats, alpha)), float(np.quantile(stats, 1 - alpha)))
+    groups = _clusters(pd.concat([ta[["flight", "label"]], tb[["flight", "label"]]]))
+    n_a = len(ta)
+    in_a = np.arange(len(groups.codes)) < n_a
+    ones = np.ones(len(groups.codes))
+    correct = np.concatenate([_correct(ta), _correct(tb)])
+    sa = (groups.sums(correct * in_a), groups.sums(ones * in_a))
+    sb = (groups.sums(correct * ~in_a), groups.sums(ones * ~in_a))
+    diff = float(sa[0].sum() / sa[1].sum() - sb[0].sum() / sb[1].sum())
+    weights = groups.weights(n_boot=n_boot, seed=seed)
+    return diff, difference_interval(weights, sa, sb, level=level)
 
 
 def threshold_sweep(
-    tables: dict[float, pd.DataFrame], class_names: Sequence[str], *, n_boot: int = 500
+    tables: dict[float, pd.DataFrame],
+    class_names: Sequence[str],
+    *,
+    n_boot: int = DEFAULT_N_BOOT,
+    seed: int = 0,
+    level: float = DEFAULT_LEVEL,
 ) -> pd.DataFrame:
     """The speed–accuracy trade-off: one row per threshold (accuracy, CI, moves).
+
+    Each row is :func:`summarise` of that threshold's table with the same ``n_boot``,
+    ``seed`` and ``level``, so the row at the main threshold repeats the main table's
+    interval exactly when it is given the same arguments.
 
     Returns:
         A table with the columns :data:`SWEEP_COLUMNS`, rows sorted by threshold.
@@ -254,7 +317,12 @@ def threshold_sweep(
     if not tables:
         raise EvalError("No replays to sweep; pass --thresholds with at least one value.")
     rows = [
-        {"threshold": thr, **summary_row(summarise(tables[thr], class_names, n_boot=n_boot))}
+        {
+            "threshold": thr,
+            **summary_row(
+                summarise(tables[thr], class_names, n_boot=n_boot, seed=seed, level=level)
+            ),
+        }
         for thr in sorted(tables)
     ]
     return pd.DataFrame(rows, columns=list(SWEEP_COLUMNS))

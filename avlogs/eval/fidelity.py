@@ -4,7 +4,8 @@
 with ``engine == "replay"``, one with ``engine == "closed-loop"`` — on (flight, mode,
 threshold, episode): the same grid, controller, start cell and seeds. Per mode it gives
 the accuracy under each engine, their paired difference (replay minus closed loop) with
-a 95% interval that resamples grids (episodes of one grid are not independent), the
+a 95% interval that resamples grids within their class (episodes of one grid are not
+independent; :mod:`avlogs.eval.stats`, undefined with a single grid), the
 share of episodes that made the same decision (decided or not) and the same final
 class, and the mean distance between where the two ended on the lattice plane, in image
 pixels.
@@ -54,7 +55,7 @@ def replay_fidelity(
 
     Returns:
         One record per mode with the keys of :data:`FIDELITY_COLUMNS`; accuracies and
-        shares as fractions.
+        shares as fractions; ``ci_low``/``ci_high`` NaN for a mode with one grid.
 
     Raises:
         EvalError: No episode is in both tables.

@@ -2,9 +2,10 @@
 
 :func:`evaluate_offline` classifies every frame of a
 :class:`~avlogs.models.dataset.FrameSet` and returns an :class:`OfflineResult` (true and
-predicted indices, probabilities, class names) whose confusion matrix, accuracy with its
-Wilson interval and per-class table come from :mod:`avlogs.eval.metrics`;
-:func:`save_offline` writes them as JSON, CSV and a PNG figure.
+predicted indices, probabilities, class names) whose confusion matrix and per-class
+table come from :mod:`avlogs.eval.metrics` and whose accuracy interval is the stratified
+flight bootstrap of :mod:`avlogs.eval.stats` (frames of one flight are not independent,
+DESIGN §8); :func:`save_offline` writes them as JSON, CSV and a PNG figure.
 """
 
 from __future__ import annotations
@@ -25,8 +26,8 @@ from avlogs.eval.metrics import (
     classification_table,
     confusion_matrix,
     row_normalise,
-    wilson_interval,
 )
+from avlogs.eval.stats import DEFAULT_LEVEL, DEFAULT_N_BOOT, bootstrap_ratio
 from avlogs.io.atomic import atomic_path, write_atomic
 from avlogs.io.jsonutil import dumps_strict, replace_non_finite
 from avlogs.models.dataset import FrameSet
@@ -71,13 +72,32 @@ class OfflineResult:
         """Share of frames classified correctly."""
         return accuracy(self.confusion)
 
-    def accuracy_ci(self) -> tuple[float, float]:
-        """Wilson 95 % interval of the accuracy, treating frames as independent.
+    def accuracy_ci(
+        self, *, n_boot: int = DEFAULT_N_BOOT, seed: int = 0, level: float = DEFAULT_LEVEL
+    ) -> tuple[float, float]:
+        """Interval of the accuracy: flights resampled within their class (DESIGN §8).
 
-        Frames of one flight are correlated, so this interval is too narrow; see
-        DESIGN §8.
+        Frames of one flight are correlated, so flights, not frames, are resampled
+        (:func:`avlogs.eval.stats.bootstrap_ratio`; each flight in the stratum of its
+        frames' most frequent true class, named as in ``class_names``).
+
+        Returns:
+            ``(low, high)``; ``(nan, nan)`` with frames of fewer than 2 flights (or none).
+
+        Raises:
+            EvalError: Bad bootstrap arguments.
         """
-        return wilson_interval(int(np.trace(self.confusion)), self.n)
+        if self.n == 0:
+            return float("nan"), float("nan")
+        names = np.array(self.class_names, dtype=object)
+        return bootstrap_ratio(
+            np.array(self.flight_ids, dtype=object),
+            names[self.y_true],
+            (self.y_true == self.y_pred).astype(np.float64),
+            n_boot=n_boot,
+            seed=seed,
+            level=level,
+        )
 
     def table(self) -> pd.DataFrame:
         """Per-class table (support, predicted, correct, precision, recall, f1)."""
@@ -106,6 +126,11 @@ class OfflineResult:
                 "n": self.n,
                 "accuracy": self.accuracy,
                 "accuracy_ci95": [low, high],
+                "accuracy_ci_method": (
+                    f"percentile, {DEFAULT_N_BOOT} draws of flights resampled within their"
+                    " class (seed 0); null with fewer than 2 flights"
+                ),
+                "flights": len(set(self.flight_ids)),
                 "class_names": list(self.class_names),
                 "confusion": self.confusion.tolist(),
                 "confusion_normalised": row_normalise(self.confusion).tolist(),

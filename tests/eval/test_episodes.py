@@ -58,31 +58,36 @@ def test_confusion_matches_sklearn(seed):
 
 
 def naive_bootstrap(t: pd.DataFrame, n_boot: int, seed: int) -> tuple[float, float]:
-    flights = sorted(t["flight"].unique())
+    # Stratified by class: per class (sorted), all draws' picks of its flights at once.
     rng = np.random.default_rng(seed)
-    stats = []
-    for _ in range(n_boot):
-        pick = rng.integers(0, len(flights), len(flights))
-        sample = pd.concat([t[t["flight"] == flights[i]] for i in pick])
-        stats.append(sample["correct"].mean())
+    samples: list[list[pd.DataFrame]] = [[] for _ in range(n_boot)]
+    for label in sorted(t["label"].unique()):
+        flights = sorted(t.loc[t["label"] == label, "flight"].unique())
+        pick = rng.integers(0, len(flights), size=(n_boot, len(flights)))
+        for b in range(n_boot):
+            samples[b] += [t[t["flight"] == flights[i]] for i in pick[b]]
+    stats = [pd.concat(parts)["correct"].mean() for parts in samples]
     return float(np.quantile(stats, 0.025)), float(np.quantile(stats, 0.975))
 
 
 @pytest.mark.parametrize("seed", range(3))
 def test_cluster_bootstrap_matches_naive_reference(seed):
-    t = random_table(seed)
+    t = random_table(seed, flights=12)
+    ref = naive_bootstrap(t, 200, seed)
     ours = cluster_bootstrap(t, lambda x: float(x["correct"].mean()), n_boot=200, seed=seed)
-    assert ours == pytest.approx(naive_bootstrap(t, 200, seed))
+    assert ours == pytest.approx(ref)
+    assert cluster_bootstrap(t, n_boot=200, seed=seed) == pytest.approx(ref)
 
 
 def test_bootstrap_is_wider_than_episode_wilson_when_grids_differ():
     # Three grids all right, three all wrong: the episodes are 50 % correct, but the
-    # grid-to-grid spread is huge, and the interval must show it.
+    # grid-to-grid spread is huge, and the interval must show it. (One class, so the
+    # stratified bootstrap resamples all six grids together.)
     from avlogs.eval.metrics import wilson_interval
 
-    t = random_table(0, flights=6, per=50)
+    t = random_table(0, flights=6, per=50).assign(label="mug")
     t["correct"] = t["flight"].isin(["g00", "g01", "g02"])
-    lo, hi = cluster_bootstrap(t, lambda x: float(x["correct"].mean()), n_boot=500)
+    lo, hi = cluster_bootstrap(t, n_boot=500)
     wlo, whi = wilson_interval(int(t["correct"].sum()), len(t))
     assert hi - lo > 3 * (whi - wlo)
 
@@ -94,10 +99,11 @@ def test_summary_properties(seed, flights):
     s = summarise(t, CLASSES, n_boot=100)
     assert s.episodes == len(t) and s.flights == flights
     assert s.accuracy == pytest.approx(t["correct"].mean())
-    assert s.accuracy_ci[0] <= s.accuracy_ci[1]
     assert 0 <= s.decided_share <= 1 and 0 <= s.fidelity <= 1
-    if flights == 1:
-        assert s.accuracy_ci[0] == s.accuracy_ci[1] == pytest.approx(s.accuracy)
+    if flights == 1:  # one grid says nothing about grid-to-grid variation: undefined
+        assert np.isnan(s.accuracy_ci).all()
+    else:
+        assert s.accuracy_ci[0] <= s.accuracy_ci[1]
     assert results_confusion(t, CLASSES).sum() == len(t)
 
 

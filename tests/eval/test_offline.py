@@ -83,3 +83,45 @@ def test_errors():
     small = CnnConfig(height_px=31, width_px=40, class_names=CFG.class_names)
     with pytest.raises(EvalError, match=r"the model needs \(N, 30, 40, 3\)"):
         evaluate_offline(model, frame_set(config=small))
+
+
+def _result(flight_ids: tuple[str, ...], seed: int = 0) -> OfflineResult:
+    rng = np.random.default_rng(seed)
+    n = len(flight_ids)
+    by_flight = {f: i % 3 for i, f in enumerate(sorted(set(flight_ids)))}
+    y_true = np.array([by_flight[f] for f in flight_ids], np.int64)
+    y_pred = np.where(rng.random(n) < 0.7, y_true, (y_true + 1) % 3).astype(np.int64)
+    return OfflineResult(
+        class_names=CFG.class_names,
+        y_true=y_true,
+        y_pred=y_pred,
+        proba=np.eye(3, dtype=np.float32)[y_pred],
+        flight_ids=flight_ids,
+    )
+
+
+def test_offline_interval_is_the_stratified_flight_bootstrap(tmp_path: Path):
+    from avlogs.eval.episodes import cluster_bootstrap
+    from avlogs.eval.metrics import wilson_interval
+
+    ids = tuple(f"f{i % 9}" for i in range(180))
+    res = _result(ids)
+    paths = save_offline(res, tmp_path / "out")
+    summary = json.loads(paths["json"].read_text())
+    assert summary["flights"] == 9
+    low, high = summary["accuracy_ci95"]
+    assert (low, high) != pytest.approx(wilson_interval(int(np.trace(res.confusion)), res.n))
+    # The same number as the report's flight bootstrap of predictions.csv.
+    table = pd.read_csv(paths["predictions"]).rename(
+        columns={"flight_id": "flight", "true": "label"}
+    )
+    table = table.assign(correct=table["label"] == table["predicted"], decided=True, moves=0)
+    assert [low, high] == pytest.approx(list(cluster_bootstrap(table)), abs=1e-12)
+    assert low < res.accuracy < high
+
+
+def test_offline_interval_of_one_flight_is_null(tmp_path: Path):
+    res = _result(("f0",) * 12)
+    assert all(np.isnan(res.accuracy_ci()))
+    paths = save_offline(res, tmp_path / "out")
+    assert json.loads(paths["json"].read_text())["accuracy_ci95"] == [None, None]
