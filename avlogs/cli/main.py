@@ -67,6 +67,7 @@ def run_verb(argv: Sequence[str]) -> None:
     status from the verb raises :class:`AvlogsError` naming the command.
     """
     args = build_parser().parse_args(list(argv))
+    args.command = ["avlogs", *argv]  # provenance: what results record as their command
     status = int(_verb_module(args.verb).run(args))
     if status != 0:
         raise AvlogsError(f"`avlogs {' '.join(argv)}` exited with status {status}.")
@@ -93,6 +94,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     if args.verb is None:
         parser.print_help(sys.stderr)
         return EXIT_ERROR
+    args.command = ["avlogs", *(sys.argv[1:] if argv is None else argv)]
     try:
         return int(_verb_module(args.verb).run(args))
     except AvlogsError as err:

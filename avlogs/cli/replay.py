@@ -1,7 +1,8 @@
 """``avlogs replay``: counterfactual episodes of controllers over logged grid scans.
 
 Loads a trained run (``--run``), the test grids of a manifest (or ``--flights``), and
-replays each mode (``--mode passive,active,random,oracle``) at each threshold
+replays each mode (``--mode passive,active,random,oracle,active-plus``, and each
+``--controller`` of one's own) at each threshold
 (``--threshold``; several for a sweep). Writes ``results.parquet`` (one row per episode)
 and ``config.json`` (everything needed to reproduce) into ``--out``; with
 ``--save-episodes K``, K episodes per mode as flight logs under ``--out/episodes``.
@@ -12,7 +13,7 @@ from __future__ import annotations
 import argparse
 import contextlib
 import sys
-from typing import Any, cast
+from typing import Any
 
 from avlogs.cli._common import (
     add_executor_flags,
@@ -56,6 +57,16 @@ def add_parser(sub: Any) -> None:
         type=choice_list(MODES),
         default="passive,active",
         help=f"controllers, a comma list of distinct modes from {', '.join(MODES)}",
+    )
+    p.add_argument(
+        "--controller",
+        type=_controller,
+        action="append",
+        default=None,
+        metavar="SPEC",
+        help="also run a controller of your own: package.module:ClassName or"
+        " path/to/file.py:ClassName, built with no arguments and reported under its name"
+        " (see docs/controllers.md); repeat the flag for several",
     )
     p.add_argument(
         "--threshold",
@@ -106,9 +117,34 @@ def add_parser(sub: Any) -> None:
     )
     p.add_argument("--no-ior", action="store_true", help="no inhibition of return")
     p.add_argument(
+        "--plus-min-strength",
+        type=number(0, 1),
+        default=0.5,
+        metavar="S",
+        help="active-plus: steer only to regions at least this share as strong as the"
+        " view's strongest, else stop (docs/controllers.md)",
+    )
+    p.add_argument(
+        "--plus-max-drop",
+        type=_drop,
+        default=None,
+        metavar="D",
+        help="active-plus: stop when a move lowered the top probability by more than D"
+        " (0-1; off when not given)",
+    )
+    p.add_argument(
         "--first-frame-only",
         action="store_true",
         help="decide at the start cell on its first frame, not on all its frames fused",
+    )
+    p.add_argument(
+        "--starts",
+        type=_starts,
+        default="uniform",
+        metavar="DIST",
+        help="where episodes start: uniform (any recorded cell), near (the whole object in"
+        " frame, from the simulator's ground-truth masks: the paper's protocol) or"
+        " ring:R1-R2 (R1 to R2 px off the grid centre in the larger axis)",
     )
     p.add_argument(
         "--start-max-px",
@@ -170,10 +206,39 @@ def add_parser(sub: Any) -> None:
     p.add_argument("--json", action="store_true", help="print the summary as JSON")
 
 
+def _controller(text: str) -> Any:
+    """argparse type of ``--controller``: the class loaded and checked once, here."""
+    from avlogs.errors import AvlogsError
+    from avlogs.replay.plugins import resolve_controller
+
+    try:
+        return resolve_controller(text)
+    except AvlogsError as err:
+        raise argparse.ArgumentTypeError(str(err)) from err
+
+
+def _starts(text: str) -> str:
+    """argparse type of ``--starts``: the distribution, normalised (``ring:0-120``)."""
+    from avlogs.errors import AvlogsError
+    from avlogs.replay.starts import parse_starts
+
+    try:
+        return str(parse_starts(text))
+    except AvlogsError as err:
+        raise argparse.ArgumentTypeError(str(err).removeprefix("--starts ")) from err
+
+
+def _drop(text: str) -> float | None:
+    """argparse type of ``--plus-max-drop``: a share in [0, 1], or ``off``."""
+    if text == "off":
+        return None
+    return float(number(0, 1)(text))
+
+
 def run(args: argparse.Namespace) -> int:
     """Replay every mode × threshold; write the results."""
     from avlogs.models.runtime import single_thread
-    from avlogs.replay.controllers import ActiveConfig
+    from avlogs.replay.controllers import ActiveConfig, ActivePlusConfig
     from avlogs.replay.engine import EpisodeConfig
     from avlogs.replay.experiment import Experiment, run_experiment
     from avlogs.replay.run import ReplayConfig
@@ -193,8 +258,10 @@ def run(args: argparse.Namespace) -> int:
             max_steps_per_move=args.max_steps_per_move,
             inhibition_of_return=not args.no_ior,
         ),
+        active_plus=ActivePlusConfig(args.plus_min_strength, args.plus_max_drop),
         episodes_per_grid=args.episodes_per_grid,
         seed=args.seed,
+        starts=args.starts,
         start_max_px=args.start_max_px,
         cache=not args.no_cache,
         tolerance=args.tolerance,
@@ -202,8 +269,10 @@ def run(args: argparse.Namespace) -> int:
         motion_noise_px=args.motion_noise_px,
         only_first=args.only_first,
     )
+    controllers = tuple(args.controller or ())
     experiment = Experiment(
-        modes=cast(Any, args.mode),
+        modes=(*args.mode, *(c.name for c in controllers)),
+        controllers=controllers,
         thresholds=thresholds,
         sweep=args.sweep,
         base=base,
@@ -211,7 +280,7 @@ def run(args: argparse.Namespace) -> int:
     )
     names = "flights manifest root split checkpoint cache_dir threads"
     say = None if args.quiet else lambda text: print(text, file=sys.stderr)
-    kwargs = flags(args, names) | {"progress": say}
+    kwargs = flags(args, names) | {"progress": say, "command": getattr(args, "command", None)}
     with contextlib.closing(executor_from(args, initializer=single_thread)) as executor:
         result = run_experiment(args.run, experiment, args.out, workers=executor, **kwargs)
     if result.episodes:

@@ -1,6 +1,7 @@
 """Replay: view index, perception cache, controllers, the step loop, results.
 
-A controller starts at a cell of a grid-scan flight's lattice and each commanded move is
+A controller starts at a cell of a grid-scan flight's lattice (drawn from a start distribution,
+:func:`parse_starts`) and each commanded move is
 answered with the logged view where it lands, so controllers, thresholds and models are
 evaluated counterfactually without flying. :func:`build_view_index` maps logged views to
 cells; :class:`ViewPerceiver` perceives a view (cached per flight, model and config);
@@ -20,6 +21,8 @@ if TYPE_CHECKING:
     from avlogs.replay.controllers import (
         ActiveConfig,
         ActiveController,
+        ActivePlusConfig,
+        ActivePlusController,
         Controller,
         Move,
         Observation,
@@ -32,7 +35,8 @@ if TYPE_CHECKING:
     from avlogs.replay.episodes import save_episode
     from avlogs.replay.index import ViewIndex, build_view_index, load_or_build_view_index
     from avlogs.replay.model import perceiver_from_run
-    from avlogs.replay.results import load_results, save_results
+    from avlogs.replay.plugins import load_controller
+    from avlogs.replay.results import STEP_COLUMNS, load_results, load_steps, save_results
     from avlogs.replay.run import (
         MODES,
         RESULT_COLUMNS,
@@ -41,6 +45,8 @@ if TYPE_CHECKING:
         prepare_caches,
         replay,
     )
+    from avlogs.replay.starts import StartSpec, parse_starts, ring_label
+    from avlogs.replay.tune import TuneResult, choose_on_validation
     from avlogs.replay.views import (
         CachedViews,
         LiveViews,
@@ -52,8 +58,11 @@ if TYPE_CHECKING:
 __all__ = [
     "MODES",
     "RESULT_COLUMNS",
+    "STEP_COLUMNS",
     "ActiveConfig",
     "ActiveController",
+    "ActivePlusConfig",
+    "ActivePlusController",
     "CachedViews",
     "Controller",
     "Episode",
@@ -67,21 +76,28 @@ __all__ = [
     "PerceptionTable",
     "RandomController",
     "ReplayConfig",
+    "StartSpec",
     "Step",
     "Stop",
+    "TuneResult",
     "ViewIndex",
     "ViewPerceiver",
     "ViewPerception",
     "bin_flight",
     "build_view_index",
+    "choose_on_validation",
     "estimate_grid",
     "grid_camera",
+    "load_controller",
     "load_or_build_view_index",
     "load_results",
+    "load_steps",
+    "parse_starts",
     "perceiver_from_run",
     "prepare_caches",
     "replay",
     "require_frames",
+    "ring_label",
     "run_episode",
     "save_episode",
     "save_results",

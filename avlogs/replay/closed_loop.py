@@ -217,7 +217,9 @@ def fly_grid(
         make_controller,
         open_grid,
         start_cells,
+        start_facts,
     )
+    from avlogs.replay.starts import object_shares
 
     if spec is None:
         raise ReplayError(
@@ -229,7 +231,10 @@ def fly_grid(
     views = RenderedViews(plane, spec, perceiver)
     centre = (camera.cx_px, camera.cy_px)
     seq = episode_seed(config.seed, index.flight_id)
-    starts = start_cells(index, config, (camera.fx_px, camera.fy_px), np.random.default_rng(seq))
+    shares = object_shares(flight, index)
+    focal = (camera.fx_px, camera.fy_px)
+    starts = start_cells(index, config, focal, np.random.default_rng(seq), shares)
+    cell_px = (index.grid.cell_shift_px(focal[0]), index.grid.cell_shift_px(focal[1]))
     controller = make_controller(config)
     rows: list[dict[str, Any]] = []
     episodes: list[Episode] = []
@@ -265,6 +270,7 @@ def fly_grid(
                     perceiver.class_names,
                     true_idx,
                 )
+                | start_facts(start, cell_px, shares)
             )
     finally:
         views.close()

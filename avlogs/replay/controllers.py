@@ -11,13 +11,20 @@ short.
 The paper's control law (Eq. 6–7): with ``Sr`` the salient region's centre and ``Ic``
 the image centre, ``D = Sr − Ic`` and ``nSteps = floor(D / Δstep)`` per axis (towards
 zero, so the sign is kept), capped per move; the camera moves by ``nSteps`` steps
-towards the region, which brings it to the image centre.
+towards the region, which brings it to the image centre. That is ``active``, unchanged.
+
+``active-plus`` (:class:`ActivePlusController`, beyond the paper) is the same law with
+two stopping rules, neither of which uses the ground truth: it steers only to regions
+that promise enough (at least a fraction of the view's strongest region), and it may
+stop when a move made the view less confident. Its settings are chosen on validation
+grids (:mod:`avlogs.replay.tune`). ``docs/controllers.md`` documents the protocol for
+controllers of one's own.
 """
 
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from enum import StrEnum
 from typing import Literal, Protocol
 
@@ -31,6 +38,8 @@ from avlogs.replay.lattice import cells_of_move
 __all__ = [
     "ActiveConfig",
     "ActiveController",
+    "ActivePlusConfig",
+    "ActivePlusController",
     "Controller",
     "Move",
     "Observation",
@@ -212,6 +221,80 @@ class ActiveController:
                 continue  # centred already: explore the next region
             return move
         return None
+
+
+@dataclass(frozen=True, slots=True)
+class ActivePlusConfig:
+    """Settings of ``active-plus``, the paper's law with two stopping rules.
+
+    Chosen on validation grids (:func:`avlogs.replay.tune.choose_on_validation`); the
+    defaults are a prior, not a measured choice. ``min_relative_strength=0`` with
+    ``max_drop=None`` is the paper's law exactly.
+
+    Attributes:
+        min_relative_strength: A region is a target only when its strength is at least
+            this fraction, in [0, 1], of the strongest region of the same view (visited
+            or not, so the centred object counts). When no such region is left
+            unvisited the controller stops: no region promises better than the view
+            it has. 0: every region (the paper's law); 1: only regions as strong as the
+            strongest (centre the strongest region, then stop).
+        max_drop: Stop when the belief's top probability fell by more than this, in
+            [0, 1], at the last move (the move led away from the evidence); ``None``:
+            never.
+    """
+
+    min_relative_strength: float = 0.5
+    max_drop: float | None = None
+
+    def __post_init__(self) -> None:
+        check_number(
+            ReplayError,
+            "ActivePlusConfig.min_relative_strength",
+            self.min_relative_strength,
+            0,
+            1,
+        )
+        if self.max_drop is not None:
+            check_number(ReplayError, "ActivePlusConfig.max_drop", self.max_drop, 0, 1)
+
+
+class ActivePlusController:
+    """``active-plus``: the paper's law over the regions that promise enough (see
+    :class:`ActivePlusConfig`), stopping when none is left or when a move made the view
+    less confident. Uses the regions and the belief, never the ground truth.
+
+    The move itself is the paper's (an :class:`ActiveController` with the same
+    :class:`ActiveConfig`: axes, step cap, inhibition of return), computed on the view's
+    regions whose strength is at least ``min_relative_strength`` times the view's
+    strongest; regions are compared within one view because saliency strengths are only
+    comparable within one map.
+    """
+
+    name = "active-plus"
+
+    def __init__(
+        self, config: ActivePlusConfig | None = None, active: ActiveConfig | None = None
+    ) -> None:
+        self.config = config or ActivePlusConfig()
+        self._law = ActiveController(active)
+        self._last_top: float | None = None
+
+    def reset(self, rng: np.random.Generator) -> None:
+        self._law.reset(rng)
+        self._last_top = None
+
+    def act(self, obs: Observation) -> Move | Stop | None:
+        cfg = self.config
+        top = float(np.max(obs.belief)) if len(obs.belief) else 0.0
+        last, self._last_top = self._last_top, top
+        if cfg.max_drop is not None and last is not None and last - top > cfg.max_drop:
+            return None  # the last move lost confidence: decide before it gets worse
+        regions = obs.regions
+        if len(regions) and cfg.min_relative_strength > 0:
+            floor = cfg.min_relative_strength * float(regions[:, 2].max())
+            regions = regions[regions[:, 2] >= floor]  # the strongest always passes
+            obs = replace(obs, regions=regions)
+        return self._law.act(obs)
 
 
 class RandomController:

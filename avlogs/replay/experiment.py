@@ -9,9 +9,11 @@ asked, saves some episodes as flight logs under ``OUT/episodes/``.
 
 from __future__ import annotations
 
+import hashlib
 import os
 from collections.abc import Callable, Sequence
 from dataclasses import asdict, dataclass, field, replace
+from datetime import UTC, datetime
 from pathlib import Path
 from typing import Any
 
@@ -25,7 +27,8 @@ from avlogs.models import load_run_config, set_torch_threads
 from avlogs.replay.episodes import save_episode
 from avlogs.replay.index import load_or_build_view_index
 from avlogs.replay.model import perceiver_from_run
-from avlogs.replay.results import save_results
+from avlogs.replay.plugins import ControllerSpec
+from avlogs.replay.results import STEP_COLUMNS, save_results
 from avlogs.replay.run import (
     MODES,
     GridReplay,
@@ -36,7 +39,14 @@ from avlogs.replay.run import (
 )
 from avlogs.types import BEBOP2_CAMERA, FlightKind
 
-__all__ = ["Experiment", "ExperimentResult", "grid_flights", "grid_specs", "run_experiment"]
+__all__ = [
+    "Experiment",
+    "ExperimentResult",
+    "grid_flights",
+    "grid_specs",
+    "run_experiment",
+    "step_rows",
+]
 
 
 @dataclass(frozen=True, slots=True)
@@ -44,7 +54,9 @@ class Experiment:
     """What to replay.
 
     Attributes:
-        modes: Controllers, in order (each of :data:`~avlogs.replay.run.MODES`, once).
+        modes: Controllers, in order, each once: built-in modes
+            (:data:`~avlogs.replay.run.MODES`) and the names of ``controllers``.
+        controllers: User controllers (``--controller``), each named in ``modes``.
         thresholds: Decision thresholds every mode runs at.
         sweep: Extra thresholds for the active mode only.
         base: Everything else (budget, off-grid rule, seeds, episodes per grid, ...);
@@ -52,16 +64,30 @@ class Experiment:
         save_episodes: Episodes per mode saved as flight logs (first threshold).
     """
 
-    modes: tuple[Mode, ...] = ("passive", "active")
+    modes: tuple[Mode | str, ...] = ("passive", "active")
     thresholds: tuple[float, ...] = (0.9,)
     sweep: tuple[float, ...] = ()
     base: ReplayConfig = field(default_factory=ReplayConfig)
     save_episodes: int = 0
+    controllers: tuple[ControllerSpec, ...] = ()
 
     def __post_init__(self) -> None:
-        bad = [m for m in self.modes if m not in MODES]
+        names = [c.name for c in self.controllers]
+        for c in self.controllers:
+            if c.name in MODES or names.count(c.name) > 1:
+                clash = "a built-in mode" if c.name in MODES else "another --controller's"
+                raise ConfigError(
+                    f"--controller {c.spec!r} is named {c.name!r}, {clash} name; every"
+                    " controller needs its own name (it is the results' mode)."
+                )
+            if c.name not in self.modes:
+                raise ConfigError(f"Controller {c.name!r} ({c.spec}) is not in modes.")
+        bad = [m for m in self.modes if m not in MODES and m not in names]
         if bad or not self.modes:
-            raise ConfigError(f"--mode: unknown {bad}; choose from {list(MODES)}.")
+            raise ConfigError(
+                f"--mode: unknown {bad}; choose from {list(MODES)} (a controller of your"
+                " own runs with --controller)."
+            )
         if len(set(self.modes)) != len(self.modes):
             raise ConfigError(f"--mode names a mode twice: {list(self.modes)}.")
         if not self.thresholds:
@@ -74,8 +100,16 @@ class Experiment:
         plan = [(m, t) for m in self.modes for t in self.thresholds]
         if "active" in self.modes:
             plan += [("active", t) for t in self.sweep if t not in self.thresholds]
-        b = self.base
-        return [replace(b, mode=m, episode=replace(b.episode, threshold=t)) for m, t in plan]
+        b, specs = self.base, self.specs
+        return [
+            replace(b, mode=m, controller=specs.get(m), episode=replace(b.episode, threshold=t))
+            for m, t in plan
+        ]
+
+    @property
+    def specs(self) -> dict[str, str]:
+        """User controller name → spec."""
+        return {c.name: c.spec for c in self.controllers}
 
 
 @dataclass(frozen=True, slots=True, eq=False)
@@ -144,6 +178,7 @@ def run_experiment(
     workers: int | Executor = 1,
     threads: int = 1,
     progress: Callable[[str], None] | None = None,
+    command: Sequence[str] | None = None,
 ) -> ExperimentResult:
     """Replay ``experiment`` with a trained run over grid scans; save the results folder.
 
@@ -159,21 +194,27 @@ def run_experiment(
             replays are look-ups and run here; uncached ones use it too).
         threads: torch threads of this process.
         progress: Called with one line per stage and grid.
+        command: The command line, recorded in ``config.json`` (provenance).
 
     Raises:
         ConfigError, ModelError, ReplayError: Bad settings, run or flights.
     """
     set_torch_threads(threads)
     say = progress or (lambda _text: None)
+    run_config = load_run_config(run_dir)
+    used_manifest: str | os.PathLike[str] | None = None
     if flights:
         paths = [Path(f) for f in flights]
     else:
-        data = load_run_config(run_dir)["data"]
+        data = run_config["data"]
+        used_manifest = manifest or data["manifest"]
         paths = grid_flights(
-            manifest or data["manifest"],
+            used_manifest,
             root if manifest else (root or data.get("root")),
             split,
         )
+    train_seed = int(run_config.get("train", {}).get("seed", -1))
+    variant = str(run_config["data"].get("variant") or "default")
     perceiver = perceiver_from_run(run_dir, checkpoint=checkpoint)
     folder = Path(out)
     cache = Path(cache_dir) if cache_dir else folder / "cache"
@@ -191,7 +232,8 @@ def run_experiment(
             progress=lambda f: say(f"cached {f}"),
         )
     tables: list[pd.DataFrame] = []
-    grids_by_mode: dict[Mode, list[GridReplay]] = {}
+    steps: list[dict[str, Any]] = []
+    grids_by_mode: dict[str, list[GridReplay]] = {}
     configs = experiment.runs()
     for cfg in configs:
         say(f"replay: {cfg.mode} at threshold {cfg.episode.threshold} on {len(paths)} grids")
@@ -206,13 +248,24 @@ def run_experiment(
             keep_views=experiment.save_episodes,
         )
         tables.append(table)
+        if cfg.engine == "replay":
+            steps += step_rows(table, grids, perceiver.class_names, train_seed, variant)
         if experiment.save_episodes and cfg.mode not in grids_by_mode:
             # Only the episodes that may be saved stay in memory (at most K per grid).
             k = experiment.save_episodes
             grids_by_mode[cfg.mode] = [replace(g, rows=(), episodes=g.episodes[:k]) for g in grids]
     results = pd.concat(tables, ignore_index=True)
+    results["train_seed"] = train_seed
+    results["variant"] = variant
     config = {
         "avlogs_version": __version__,
+        "created": datetime.now(UTC).isoformat(timespec="seconds"),
+        "command": list(command) if command is not None else None,
+        "manifest": None if used_manifest is None else str(used_manifest),
+        "manifest_sha256": None if used_manifest is None else _sha256(used_manifest),
+        "train_seed": train_seed,
+        "variant": variant,
+        "starts": base.starts,
         "run": str(run_dir),
         "checkpoint": checkpoint,
         "model_key": perceiver.model_key,
@@ -228,7 +281,9 @@ def run_experiment(
         "sweep": [t for t in experiment.sweep if t not in experiment.thresholds],
         "replay": [asdict(c) for c in configs],
     }
-    save_results(folder, results, config)
+    replayed = base.engine == "replay"
+    step_table = pd.DataFrame(steps, columns=list(STEP_COLUMNS)) if replayed else None
+    save_results(folder, results, config, step_table)
     saved: list[Path] = []
     if experiment.save_episodes > 0:
         saved = _save_episodes(
@@ -238,19 +293,72 @@ def run_experiment(
             perceiver.class_names,
             base,
             experiment.save_episodes,
+            experiment.specs,
         )
     return ExperimentResult(folder, results, config, tuple(saved))
+
+
+def step_rows(
+    table: pd.DataFrame,
+    grids: Sequence[GridReplay],
+    class_names: Sequence[str],
+    train_seed: int,
+    variant: str,
+) -> list[dict[str, Any]]:
+    """The ``steps.parquet`` rows (:data:`~avlogs.replay.results.STEP_COLUMNS`) of one
+    replay's episodes: every step's view, its true-class and top probabilities."""
+    names = list(class_names)
+    rows: list[dict[str, Any]] = []
+    cols = ["flight", "episode", "label", "mode", "threshold", "starts", "start_ring"]
+    facts = {(r[0], int(r[1])): r[2:] for r in table[cols].itertuples(index=False, name=None)}
+    for g in grids:
+        for number, ep in enumerate(g.episodes):
+            label, mode, threshold, starts, ring = facts[(g.flight_id, number)]
+            true_idx = names.index(str(label))
+            key = {
+                "flight": g.flight_id,
+                "label": label,
+                "mode": mode,
+                "threshold": float(threshold),
+                "starts": starts,
+                "train_seed": train_seed,
+                "variant": variant,
+                "episode": number,
+            }
+            for st in ep.steps:
+                p = st.probabilities
+                top = int(p.argmax())
+                rows.append(
+                    key
+                    | {
+                        "step": st.index,
+                        "ix": int(st.cell[0]),
+                        "iy": int(st.cell[1]),
+                        "p_true": float(p[true_idx]),
+                        "p_top": float(p[top]),
+                        "top": names[top],
+                        "belief_true": float(st.belief[true_idx]),
+                        "start_ring": ring,
+                    }
+                )
+    return rows
+
+
+def _sha256(path: str | os.PathLike[str]) -> str:
+    return hashlib.sha256(Path(path).read_bytes()).hexdigest()
 
 
 def _save_episodes(
     folder: Path,
     flights: list[Path],
-    grids_by_mode: dict[Mode, list[GridReplay]],
+    grids_by_mode: dict[str, list[GridReplay]],
     class_names: tuple[str, ...],
     base: ReplayConfig,
     count: int,
+    controllers: dict[str, str],
 ) -> list[Path]:
-    """Write ``count`` episodes per mode (first threshold), round-robin over the grids."""
+    """Write ``count`` episodes per mode (first threshold), round-robin over the grids;
+    ``controllers`` maps user controller names to their specs."""
     folder.mkdir(parents=True, exist_ok=True)
     paths: list[Path] = []
     opened = [open_flight(f) for f in flights]
@@ -262,7 +370,7 @@ def _save_episodes(
             for i, g in enumerate(grids)
             if k < len(g.episodes)
         ]
-        cfg = replace(base, mode=mode)
+        cfg = replace(base, mode=mode, controller=controllers.get(mode))
         for k, i in order[:count]:
             g = grids[i]
             path = folder / f"{g.flight_id}-{mode}-{k:04d}.mcap"

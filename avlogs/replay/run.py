@@ -25,6 +25,8 @@ from avlogs.models.runtime import single_thread
 from avlogs.replay.controllers import (
     ActiveConfig,
     ActiveController,
+    ActivePlusConfig,
+    ActivePlusController,
     Controller,
     OracleController,
     PassiveController,
@@ -33,6 +35,8 @@ from avlogs.replay.controllers import (
 from avlogs.replay.engine import Episode, EpisodeConfig, run_episode
 from avlogs.replay.index import Cell, ViewIndex, load_or_build_view_index
 from avlogs.replay.modes import MODES, Mode
+from avlogs.replay.plugins import check_spec, load_controller
+from avlogs.replay.starts import candidate_cells, object_shares, parse_starts, ring_label
 from avlogs.replay.views import (
     CachedViews,
     LiveViews,
@@ -55,6 +59,7 @@ __all__ = [
     "replay",
     "replay_grid",
     "start_cells",
+    "start_facts",
 ]
 
 
@@ -84,6 +89,13 @@ RESULT_COLUMNS: Final = (
     "engine",
     "end_x_px",
     "end_y_px",
+    "starts",
+    "start_x_px",
+    "start_y_px",
+    "start_ring",
+    "start_share",
+    "train_seed",
+    "variant",
 )
 
 #: How an episode's moves are answered: the logged views (replay) or flown and rendered.
@@ -96,13 +108,23 @@ class ReplayConfig:
     """One replay experiment.
 
     Attributes:
-        mode: Controller (``passive``, ``active``, ``random``, ``oracle``).
+        mode: Controller: a built-in mode (:data:`~avlogs.replay.modes.MODES`), or the
+            ``name`` of the user controller ``controller``.
         episode: Threshold, budget, off-grid rule, fusion.
-        active: Options of the active controller (also the step cap of random/oracle).
+        active: Options of the active controller (also the step cap of random/oracle
+            and the moves of active-plus).
+        active_plus: The stopping rules of ``active-plus``.
+        controller: A user controller's spec (:mod:`avlogs.replay.plugins`):
+            ``package.module:ClassName`` or ``/absolute/path/file.py:ClassName``, rebuilt
+            in each worker; ``None`` for the built-in modes.
         episodes_per_grid: Episodes started on each grid.
         seed: Seed of start cells and random moves.
-        start_max_px: Start cells are drawn uniformly among recorded cells whose image
-            offset from the centre cell is at most this in both axes (``None``: all).
+        starts: The start distribution (:mod:`avlogs.replay.starts`): ``uniform`` (every
+            recorded cell), ``near`` (the whole object in frame, from ground-truth
+            masks) or ``ring:R1-R2`` (image offset from the centre between R1 and R2 px
+            in the larger axis). Start cells are drawn uniformly from it.
+        start_max_px: Also keep only cells whose image offset from the centre cell is at
+            most this in both axes (``None``: no limit).
         cache: Use the per-view perception cache (results are identical without).
         tolerance: View-index snap tolerance (fraction of the spacing).
         engine: ``replay`` (logged views) or ``closed-loop`` (each move flown in the
@@ -113,11 +135,14 @@ class ReplayConfig:
             (their start cells and seeds are those of the full set, so they pair with it).
     """
 
-    mode: Mode = "active"
+    mode: Mode | str = "active"
     episode: EpisodeConfig = field(default_factory=EpisodeConfig)
     active: ActiveConfig = field(default_factory=ActiveConfig)
+    active_plus: ActivePlusConfig = field(default_factory=ActivePlusConfig)
+    controller: str | None = None
     episodes_per_grid: int = 50
     seed: int = 0
+    starts: str = "uniform"
     start_max_px: float | None = None
     cache: bool = True
     tolerance: float = 0.3
@@ -141,10 +166,21 @@ class ReplayConfig:
                 "The oracle needs every view's true-class probability; it runs in replay only"
                 " (drop oracle from --mode, or use --engine replay)."
             )
-        if self.mode not in MODES:
-            raise ReplayError(f"Mode must be one of {list(MODES)}, got {self.mode!r}.")
+        if self.controller is None and self.mode not in MODES:
+            raise ReplayError(
+                f"Mode must be one of {list(MODES)} or a controller's name given with"
+                f" --controller, got {self.mode!r}."
+            )
+        if self.controller is not None:
+            check_spec(self.controller)
+            if self.mode in MODES:
+                raise ReplayError(
+                    f"Controller {self.controller!r} runs as mode {self.mode!r}, a built-in"
+                    " mode's name; a user controller's mode is its own name."
+                )
         if self.episodes_per_grid < 1:
             raise ReplayError(f"episodes_per_grid must be >= 1, got {self.episodes_per_grid}.")
+        parse_starts(self.starts)  # refuses anything but uniform, near, ring:R1-R2
         if self.start_max_px is not None and self.start_max_px < 0:
             raise ReplayError(f"start_max_px must be >= 0, got {self.start_max_px}.")
 
@@ -162,17 +198,29 @@ def start_cells(
     config: ReplayConfig,
     focal_px: tuple[float, float] | float,
     rng: np.random.Generator,
+    shares: dict[Cell, float] | None = None,
 ) -> list[Cell]:
-    """Draw ``episodes_per_grid`` start cells (with replacement when there are fewer)."""
+    """Draw ``episodes_per_grid`` start cells from ``config.starts`` (with replacement
+    when there are fewer candidates).
+
+    Args:
+        shares: The grid's :func:`~avlogs.replay.starts.object_shares` (``near`` needs them).
+
+    Raises:
+        ReplayError: No recorded cell fits the start distribution (or ``near`` on a grid
+            without ground-truth masks).
+    """
     fx, fy = (focal_px, focal_px) if isinstance(focal_px, int | float) else focal_px
     px, py = index.grid.cell_shift_px(fx), index.grid.cell_shift_px(fy)
     lim = config.start_max_px
-    cand = [
+    pool = [
         c for c in index.cells if lim is None or (abs(c[0]) * px <= lim and abs(c[1]) * py <= lim)
     ]
+    cand = candidate_cells(index, parse_starts(config.starts), (px, py), shares, pool)
     if not cand:
+        within = f" within {lim} px of the centre" if lim is not None else ""
         raise ReplayError(
-            f"No recorded start cell within {lim} px of the centre of {index.flight_id};"
+            f"No recorded start cell of {index.flight_id} fits --starts {config.starts}{within};"
             f" the grid has {len(index.cells)} recorded cells, {px:.1f} x {py:.1f} px apart."
         )
     n = config.episodes_per_grid
@@ -181,15 +229,42 @@ def start_cells(
     return starts if config.only_first is None else starts[: config.only_first]
 
 
+def start_facts(
+    start: Cell, cell_px: tuple[float, float], shares: dict[Cell, float] | None
+) -> dict[str, Any]:
+    """The results-table columns that say where an episode started."""
+    x, y = start[0] * cell_px[0], start[1] * cell_px[1]
+    return {
+        "start_x_px": x,
+        "start_y_px": y,
+        "start_ring": ring_label(x, y),
+        "start_share": math.nan if shares is None else float(shares.get(start, 0.0)),
+    }
+
+
 def make_controller(
     config: ReplayConfig, true_probability: dict[Cell, float] | None = None
 ) -> Controller:
-    """Build the controller of ``config.mode``."""
+    """Build the controller of ``config.mode`` (a user controller from its spec).
+
+    Raises:
+        ReplayError: A user controller that no longer loads, or is now named otherwise.
+    """
     cap = config.active.max_steps_per_move
+    if config.controller is not None:
+        controller = load_controller(config.controller)
+        if controller.name != config.mode:
+            raise ReplayError(
+                f"Controller {config.controller!r} is named {controller.name!r} now, not"
+                f" {config.mode!r} as when the replay was set up; run it again."
+            )
+        return controller
     if config.mode == "passive":
         return PassiveController()
     if config.mode == "active":
         return ActiveController(config.active)
+    if config.mode == "active-plus":
+        return ActivePlusController(config.active_plus, config.active)
     if config.mode == "random":
         return RandomController(cap, config.active.axes)
     if true_probability is None:
@@ -278,7 +353,9 @@ def replay_grid(
             c: float(views.view(ts[0]).probabilities[true_idx]) for c, ts in index.views.items()
         }
     seq = episode_seed(config.seed, index.flight_id)
-    starts = start_cells(index, config, (camera.fx_px, camera.fy_px), np.random.default_rng(seq))
+    shares = object_shares(flight, index)
+    rng = np.random.default_rng(seq)
+    starts = start_cells(index, config, (camera.fx_px, camera.fy_px), rng, shares)
     controller = make_controller(config, true_prob)
     rows: list[dict[str, Any]] = []
     episodes: list[Episode] = []
@@ -296,9 +373,8 @@ def replay_grid(
         episodes.append(ep)
         end = ep.steps[-1].cell
         end_px = (end[0] * px[0], end[1] * px[1])
-        rows.append(
-            episode_row(index, config, i, start, end, end_px, ep, perceiver.class_names, true_idx)
-        )
+        row = episode_row(index, config, i, start, end, end_px, ep, perceiver.class_names, true_idx)
+        rows.append(row | start_facts(start, px, shares))
     return GridReplay(index.flight_id, tuple(rows), tuple(episodes))
 
 
@@ -343,6 +419,14 @@ def episode_row(
         "engine": config.engine,
         "end_x_px": end_px[0],
         "end_y_px": end_px[1],
+        "starts": config.starts,
+        # Filled by start_facts (where it started) and by the experiment (which model).
+        "start_x_px": math.nan,
+        "start_y_px": math.nan,
+        "start_ring": "",
+        "start_share": math.nan,
+        "train_seed": -1,
+        "variant": "",
     }
 
 

@@ -1,0 +1,179 @@
+"""Start distributions, written from the rules in ``avlogs/replay/starts.py``'s docstring:
+uniform = every recorded cell; near = the object's ground-truth mask covers >= 95% of its
+area at the centre cell; ring:R1-R2 = R1 <= max(|x|, |y|) <= R2 image px; start rings by
+the same Chebyshev distance with edges 60/120/180/240 px (an edge counts inward).
+
+The mask areas are recomputed here from the raw MCAP with the ``mcap`` reader and its
+ROS 2 decoder, sharing no code with the engine.
+"""
+
+from __future__ import annotations
+
+import zlib
+from pathlib import Path
+
+import cv2
+import numpy as np
+import pytest
+from mcap.reader import make_reader
+from mcap_ros2.decoder import DecoderFactory
+
+from avlogs.errors import ReplayError
+from avlogs.io import open_flight
+from avlogs.replay.index import load_or_build_view_index
+from avlogs.replay.run import ReplayConfig, replay, start_cells
+from avlogs.replay.starts import parse_starts, ring_label, ring_labels
+from avlogs.sim.flight_config import CaptureConfig, FlightSpec, GridScanConfig
+from avlogs.types import FlightKind, Split
+
+
+@pytest.fixture(scope="module")
+def masked_grid(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    """A 9x5-cell box grid (40 px cells, +-160 x +-80 px) with ground-truth masks."""
+    from avlogs.sim.flights import generate_flight
+
+    spec = FlightSpec(
+        flight_id="box-grid-masked",
+        label="box",
+        instance_index=2,
+        instance_seed=21,
+        kind=FlightKind.GRID_SCAN,
+        split=Split.TEST,
+        seed=8,
+        grid=GridScanConfig(step_multiple=4, extent_px=(160.0, 80.0), target_size_px=300.0),
+        capture=CaptureConfig(masks=True),
+    )
+    path = tmp_path_factory.mktemp("starts") / "box-grid-masked.mcap"
+    generate_flight(spec, path)
+    return path
+
+
+def _mask_areas_by_log_time(path: Path) -> dict[int, int]:
+    areas = {}
+    with path.open("rb") as f:
+        reader = make_reader(f, decoder_factories=[DecoderFactory()])
+        for _schema, channel, message, msg in reader.iter_decoded_messages():
+            if channel.topic == "/camera/gt_mask/compressed":
+                img = cv2.imdecode(np.frombuffer(bytes(msg.data), np.uint8), cv2.IMREAD_GRAYSCALE)
+                areas[message.log_time] = int((img > 127).sum())
+    return areas
+
+
+def _expected_shares(path: Path) -> dict[tuple[int, int], float]:
+    index = load_or_build_view_index(open_flight(path))
+    areas = _mask_areas_by_log_time(path)
+    centre = areas[index.views[(0, 0)][0]]
+    return {c: areas[ts[0]] / centre for c, ts in index.views.items()}
+
+
+def _cell_px(path: Path) -> tuple[float, float]:
+    f = open_flight(path)
+    assert f.meta is not None and f.meta.grid is not None
+    cam = f.meta.camera
+    return f.meta.grid.cell_shift_px(cam.fx_px), f.meta.grid.cell_shift_px(cam.fy_px)
+
+
+def _starts(path: Path, starts: str, n: int = 400) -> list[tuple[int, int]]:
+    flight = open_flight(path)
+    index = load_or_build_view_index(flight)
+    from avlogs.replay.starts import object_shares
+
+    cfg = ReplayConfig(episodes_per_grid=n, starts=starts)
+    cam = flight.meta.camera if flight.meta else None
+    assert cam is not None
+    rng = np.random.default_rng([0, zlib.crc32(index.flight_id.encode())])
+    return start_cells(index, cfg, (cam.fx_px, cam.fy_px), rng, object_shares(flight, index))
+
+
+def test_the_grid_has_both_kinds_of_cells(masked_grid):
+    shares = _expected_shares(masked_grid)
+    inside = [c for c, s in shares.items() if s >= 0.95]
+    outside = [c for c, s in shares.items() if s < 0.95]
+    assert (0, 0) in inside and outside, shares  # the test below is not vacuous
+
+
+def test_near_starts_only_where_the_whole_object_is_in_frame(masked_grid):
+    shares = _expected_shares(masked_grid)
+    near = {c for c, s in shares.items() if s >= 0.95}
+    drawn = _starts(masked_grid, "near")
+    assert set(drawn) <= near
+    assert set(drawn) == near  # 400 draws over a handful of cells reach each of them
+
+
+def test_uniform_starts_are_every_recorded_cell_as_before(masked_grid):
+    flight = open_flight(masked_grid)
+    index = load_or_build_view_index(flight)
+    drawn = _starts(masked_grid, "uniform")
+    rng = np.random.default_rng([0, zlib.crc32(index.flight_id.encode())])
+    picks = rng.choice(len(index.cells), size=400, replace=True)
+    assert drawn == [index.cells[int(i)] for i in picks]
+
+
+@pytest.mark.parametrize(("lo", "hi"), [(0, 40), (40, 120), (80, 160), (0, 1000)])
+def test_ring_starts_lie_in_the_ring(masked_grid, lo, hi):
+    px, py = _cell_px(masked_grid)
+    shares = _expected_shares(masked_grid)
+    expected = {c for c in shares if lo - 0.5 <= max(abs(c[0] * px), abs(c[1] * py)) <= hi + 0.5}
+    drawn = _starts(masked_grid, f"ring:{lo}-{hi}")
+    assert set(drawn) == expected
+
+
+def test_a_ring_without_cells_is_refused(masked_grid):
+    with pytest.raises(ReplayError, match=r"No recorded start cell .* fits --starts ring:500-600"):
+        _starts(masked_grid, "ring:500-600")
+
+
+def test_near_needs_masks(sim_flights):
+    with pytest.raises(ReplayError, match=r"ground-truth object masks.*--starts ring:0-120"):
+        _starts(sim_flights["mug-grid"], "near")
+
+
+def test_results_record_where_each_episode_started(masked_grid, perceiver, tmp_path):
+    px, py = _cell_px(masked_grid)
+    shares = _expected_shares(masked_grid)
+    cfg = ReplayConfig(mode="passive", episodes_per_grid=30, starts="near")
+    table, _ = replay([masked_grid], perceiver, cfg, cache_dir=tmp_path)
+    assert (table["starts"] == "near").all()
+    for row in table.itertuples():
+        cell = (row.start_ix, row.start_iy)
+        assert row.start_x_px == pytest.approx(cell[0] * px)
+        assert row.start_y_px == pytest.approx(cell[1] * py)
+        assert row.start_share == pytest.approx(shares[cell])
+        assert row.start_ring == ring_label(cell[0] * px, cell[1] * py)
+
+
+@pytest.mark.parametrize(
+    ("x", "y", "ring"),
+    [
+        (0, 0, "0-60"),
+        (60, 0, "0-60"),
+        (60.3, -20, "0-60"),
+        (61, 0, "60-120"),
+        (-30, 120, "60-120"),
+        (0, -180, "120-180"),
+        (239.9, 239.9, "180-240"),
+        (300, 0, "240+"),
+        (-360, 180, "240+"),
+    ],
+)
+def test_ring_label(x, y, ring):
+    assert ring_label(x, y) == ring
+
+
+def test_ring_labels_in_order():
+    assert ring_labels() == ("0-60", "60-120", "120-180", "180-240", "240+")
+
+
+@pytest.mark.parametrize("text", ["", "far", "ring:", "ring:5", "ring:-5-10", "ring:a-b", "near "])
+def test_bad_start_distributions_are_refused(text):
+    with pytest.raises(ReplayError, match="uniform, near or ring:R1-R2"):
+        parse_starts(text)
+    with pytest.raises(ReplayError, match="not a start distribution"):
+        ReplayConfig(starts=text)
+
+
+def test_ring_bounds_in_order():
+    with pytest.raises(ReplayError, match="inner radius 50 exceeds 5"):
+        parse_starts("ring:50-5")
+    assert str(parse_starts("ring:0-120.5")) == "ring:0-120.5"
+    assert str(parse_starts("near")) == "near"
