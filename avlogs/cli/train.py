@@ -26,6 +26,7 @@ from avlogs.cli._common import (
     in_dir,
     in_path,
     integer,
+    name,
     name_list,
     number,
     out_dir,
@@ -119,6 +120,21 @@ def add_parser(sub: Any) -> None:
         default=None,
         help="comma-separated flight kinds to train on (free-flight)",
     )
+    p.add_argument(
+        "--train-flights",
+        type=_pattern,
+        default=None,
+        metavar="PATTERN",
+        help="train only on the train flights whose id matches this shell pattern (e.g."
+        " '*-free*'); validation and test flights are unaffected",
+    )
+    p.add_argument(
+        "--variant",
+        type=name,
+        default=None,
+        help="a name for the training data (e.g. centred), carried into replay results and"
+        " the report's ablation; unnamed runs are 'default'",
+    )
     p.add_argument("--device", default="auto", help="auto (CUDA when available), cpu, cuda[:N]")
     p.add_argument("--workers", type=integer(1, 256), default=1, help="flights decoded in parallel")
     p.add_argument("--threads", type=integer(1, 256), default=1, help="torch CPU threads")
@@ -133,6 +149,15 @@ def add_parser(sub: Any) -> None:
     p.add_argument("--resume", action="store_true", help="continue the run in --out")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
     p.add_argument("--json", action="store_true", help="print the result as JSON")
+
+
+def _pattern(text: str) -> str:
+    """argparse type of ``--train-flights``: a non-empty shell pattern of flight ids."""
+    if not text.strip() or any(ch in text for ch in "/\\\0"):
+        raise argparse.ArgumentTypeError(
+            f"{text!r} is not a pattern of flight ids; pass e.g. '*-free*' (no path separators)."
+        )
+    return text
 
 
 def run(args: argparse.Namespace) -> int:

@@ -20,6 +20,7 @@ every epoch. :func:`train_from_manifest` does both::
 
 from __future__ import annotations
 
+import fnmatch
 import json
 import os
 from dataclasses import asdict, dataclass, fields, replace
@@ -90,6 +91,11 @@ class TrainOptions:
             frames, in manifest order).
         segmentation: One of :data:`SEGMENTATIONS` (default ``border``).
         kinds: Flight kinds to train on (default free flights).
+        train_flights: Train only on the train-split flights whose id matches this
+            shell-style pattern (``fnmatch``; e.g. ``*-free*``); validation and test
+            flights are unaffected (default: every train flight).
+        variant: A name for the training data (e.g. ``as-flown``, ``centred``), recorded
+            in ``config.json`` and carried into replay results (default ``default``).
         cache_dir: Frame cache folder (default ``~/.cache/avlogs``); ``False``: no cache.
     """
 
@@ -107,6 +113,8 @@ class TrainOptions:
     classes: tuple[str, ...] | None = None
     segmentation: str | None = None
     kinds: tuple[str, ...] | None = None
+    train_flights: str | None = None
+    variant: str | None = None
     cache_dir: str | os.PathLike[str] | Literal[False] | None = None
 
 
@@ -282,6 +290,17 @@ def prepare_training(
     tconfig = replace(preset_train, **values, augment=augment)
 
     train_refs = [r for r in refs if r.split == Split.TRAIN]
+    pattern = _pick(opts.train_flights, sdata.get("train_flights"), None)
+    if pattern is not None and train_refs:
+        picked = [r for r in train_refs if fnmatch.fnmatchcase(r.flight_id, pattern)]
+        if not picked:
+            raise ConfigError(
+                f"--train-flights {pattern!r} matches none of the {len(train_refs)} train"
+                f" flights (e.g. {train_refs[0].flight_id!r}); pass a shell pattern of ids."
+            )
+        train_refs = picked
+        refs = tuple(r for r in refs if r.split != Split.TRAIN or r in picked)
+    variant = str(_pick(opts.variant, sdata.get("variant"), "default"))
     if not train_refs:
         raise ModelError(
             f"Manifest {manifest_path} has no training frames: no {'/'.join(kinds)} flight"
@@ -336,6 +355,8 @@ def prepare_training(
             "manifest": str(Path(manifest_path).resolve()),
             "root": str(Path(data_root).resolve()),
             "kinds": list(kinds),
+            "train_flights": pattern,
+            "variant": variant,
             "segmentation": seg,
             "cache_dir": None if cache_dir is None else str(cache_dir.resolve()),
             "frame_set_key": frames.key,

@@ -44,6 +44,12 @@ class PresetConfig:
         grid_classes: Classes that get grid scans (all by default).
         capture: Sensor model of free flights.
         grid_capture: Sensor model of grid scans.
+        flown: Parameters of the "as flown" free flights of the train instances: views
+            whose object offsets cover the grid scans' extent, where the controllers go
+            (``None``: none). Their ids end in ``-flownN``.
+        flown_flights_per_instance: "As flown" free flights per train instance.
+        grids_per_val_instance: Grid scans per validation instance (the grids every
+            replay setting is chosen on, never the test grids).
     """
 
     name: str
@@ -58,12 +64,17 @@ class PresetConfig:
     grid_classes: tuple[str, ...] = DEFAULT_CLASSES
     capture: CaptureConfig = field(default_factory=CaptureConfig)
     grid_capture: CaptureConfig = field(default_factory=CaptureConfig)
+    flown: FreeFlightConfig | None = None
+    flown_flights_per_instance: int = 0
+    grids_per_val_instance: int = 0
 
     def __post_init__(self) -> None:
         if min(self.train_instances, self.val_instances, self.test_instances) < 0:
             raise ConfigError(f"Preset {self.name!r}: instance counts must be >= 0.")
         if self.grids_per_test_instance > 0 and self.test_instances == 0:
             raise ConfigError(f"Preset {self.name!r}: grid scans need test instances.")
+        if self.flown_flights_per_instance > 0 and self.flown is None:
+            raise ConfigError(f"Preset {self.name!r}: flown flights need their parameters.")
         unknown = sorted(set(self.grid_classes) - set(self.classes))
         if unknown:
             raise ConfigError(f"Preset {self.name!r}: unknown grid classes {unknown}.")
@@ -88,12 +99,14 @@ PRESETS: Final[dict[str, PresetConfig]] = {
     ),
     # demo: diversity over quantity (DESIGN §8). Many instances, each one short free
     # flight in its own scene (6 waypoints x 2 frames), so the CNN sees 40 instances per
-    # class. Free-flight offsets are near-centred (sigma 60 x 35 px) while the grids reach
-    # +-360 x +-180 px (extent 360 x 200) with a 250-px object, so edge cells show it
-    # partly out of frame:
-    # centring the object (active) moves a view toward what the CNN was trained on.
+    # class. The "free" flights are near-centred (sigma 60 x 35 px); each train instance
+    # also has a flight "as flown" (sigma 180 x 100 px, clipped at 380 x 220), whose
+    # views cover the grids' +-360 x +-180 px, where the controllers go (the training
+    # views of the default model; the centred ones alone are the ablation). The grids
+    # show a 250-px object, so edge cells show it partly out of frame.
     # 5 unseen test instances per class with one 13 x 7 grid (60-px cells) each: 25 grids,
-    # the clusters of the flight bootstrap. 5,155 frames, ~3.5 min on 2 busy cores.
+    # the clusters of the flight bootstrap; the 3 validation instances per class have one
+    # grid each, the 15 grids replay settings are chosen on.
     "demo": PresetConfig(
         name="demo",
         train_instances=40,
@@ -109,6 +122,15 @@ PRESETS: Final[dict[str, PresetConfig]] = {
         grids_per_test_instance=1,
         grid=GridScanConfig(step_multiple=6, extent_px=(360.0, 200.0), target_size_px=250.0),
         grid_capture=CaptureConfig(masks=True),
+        flown=FreeFlightConfig(
+            frames=12,
+            hover_frames=2,
+            target_size_px=(180.0, 300.0),
+            offset_sigma_px=(180.0, 100.0),
+            offset_max_px=(380.0, 220.0),
+        ),
+        flown_flights_per_instance=1,
+        grids_per_val_instance=1,
     ),
     "paper": PresetConfig(
         name="paper",
@@ -124,6 +146,7 @@ PRESETS: Final[dict[str, PresetConfig]] = {
 }
 
 _KIND_CODE: Final = {FlightKind.FREE_FLIGHT: 1, FlightKind.GRID_SCAN: 2}
+_FLOWN_CODE: Final = 3  # seeds of the "as flown" free flights
 
 
 def _derive(*key: int) -> int:
@@ -204,6 +227,50 @@ def spec_from_entry(entry: ManifestEntry) -> FlightSpec:
     )
 
 
+def _instance_specs(
+    cfg: PresetConfig,
+    seed: int,
+    kind: FlightKind,
+    label: str,
+    ci: int,
+    index: int,
+    split: Split,
+    iseed: int,
+) -> list[FlightSpec]:
+    """The flights of one instance of one kind: free flights (then, for a train instance,
+    the "as flown" ones), or grid scans (test and validation instances)."""
+    plan: list[tuple[str, int, int, FreeFlightConfig | None]] = []  # tag, kind code, n, cfg
+    if kind is FlightKind.FREE_FLIGHT:
+        plan += [
+            ("free", _KIND_CODE[kind], n, cfg.free) for n in range(cfg.free_flights_per_instance)
+        ]
+        if split is Split.TRAIN:
+            plan += [
+                ("flown", _FLOWN_CODE, n, cfg.flown) for n in range(cfg.flown_flights_per_instance)
+            ]
+    elif label in cfg.grid_classes:
+        count = {Split.TEST: cfg.grids_per_test_instance, Split.VAL: cfg.grids_per_val_instance}
+        plan += [("grid", _KIND_CODE[kind], n, None) for n in range(count.get(split, 0))]
+    specs = []
+    for tag, code, n, free in plan:
+        fid = f"{cfg.name}-{label}-{index:02d}-{tag}{n}"
+        specs.append(
+            FlightSpec(
+                flight_id=fid,
+                label=label,
+                instance_index=index,
+                instance_seed=iseed,
+                kind=kind,
+                split=split,
+                seed=_derive(seed, ci, index, code, n + 1),
+                free=free,
+                grid=cfg.grid if kind is FlightKind.GRID_SCAN else None,
+                capture=cfg.capture if kind is FlightKind.FREE_FLIGHT else cfg.grid_capture,
+            )
+        )
+    return specs
+
+
 def build_preset(name: str, seed: int = 0) -> Manifest:
     """List the flights of preset ``name`` for dataset seed ``seed`` (nothing rendered).
 
@@ -223,28 +290,8 @@ def build_preset(name: str, seed: int = 0) -> Manifest:
         for label in cfg.classes:
             ci = DEFAULT_CLASSES.index(label)
             for index, split in enumerate(splits):
-                if kind is FlightKind.FREE_FLIGHT:
-                    count = cfg.free_flights_per_instance
-                elif split is Split.TEST and label in cfg.grid_classes:
-                    count = cfg.grids_per_test_instance
-                else:
-                    count = 0
                 iseed = _derive(seed, ci, index, 0)
-                for n in range(count):
-                    fseed = _derive(seed, ci, index, _KIND_CODE[kind], n + 1)
-                    tag = "free" if kind is FlightKind.FREE_FLIGHT else "grid"
-                    fid = f"{cfg.name}-{label}-{index:02d}-{tag}{n}"
-                    spec = FlightSpec(
-                        flight_id=fid,
-                        label=label,
-                        instance_index=index,
-                        instance_seed=iseed,
-                        kind=kind,
-                        split=split,
-                        seed=fseed,
-                        free=cfg.free if kind is FlightKind.FREE_FLIGHT else None,
-                        grid=cfg.grid if kind is FlightKind.GRID_SCAN else None,
-                        capture=cfg.capture if kind is FlightKind.FREE_FLIGHT else cfg.grid_capture,
-                    )
-                    entries.append(entry_from_spec(spec, f"{tag}/{fid}.mcap"))
+                for spec in _instance_specs(cfg, seed, kind, label, ci, index, split, iseed):
+                    tag = spec.flight_id.rsplit("-", 1)[1].rstrip("0123456789")
+                    entries.append(entry_from_spec(spec, f"{tag}/{spec.flight_id}.mcap"))
     return Manifest(entries=tuple(entries), name=cfg.name, seed=seed, root=".")

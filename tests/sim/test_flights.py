@@ -108,9 +108,18 @@ def test_split_by_instance() -> None:
         by_instance.setdefault(e.instance, set()).add(e.split)
     assert all(len(s) == 1 for s in by_instance.values())
     grids = [e for e in manifest.entries if e.kind is FlightKind.GRID_SCAN]
-    assert all(e.split is Split.TEST for e in grids)
+    assert {e.split for e in grids} == {Split.TEST, Split.VAL}  # val grids: for tuning
     for label in ("pen", "box", "circle", "rectangle", "mug"):
-        assert len({e.instance for e in grids if e.label == label}) >= 3
+        test = {e.instance for e in grids if e.label == label and e.split is Split.TEST}
+        val = {e.instance for e in grids if e.label == label and e.split is Split.VAL}
+        assert len(test) >= 3 and len(val) >= 1 and not test & val
+    # "As flown" free flights only for train instances, with offsets covering the grids.
+    flown = [e for e in manifest.entries if "-flown" in e.flight_id]
+    assert flown and all(e.split is Split.TRAIN for e in flown)
+    grid_extent = grids[0].params["grid"]["extent_px"]
+    for e in flown:
+        sigma = e.params["free"]["offset_sigma_px"]
+        assert sigma[0] >= grid_extent[0] / 2 and sigma[1] >= grid_extent[1] / 2
 
 
 def test_paper_preset_counts() -> None:
