@@ -19,9 +19,12 @@ def add_parser(sub: Any) -> None:
         "report",
         "write report.md / report.html with figures from replay results",
         "Build the report from replay results folders (written by `avlogs"
-        " replay --out`) and the run's offline evaluation: accuracy with grid-resampled"
-        " intervals next to the paper's numbers, confusion matrices, training curves,"
-        " threshold sweep, moves, an example episode.",
+        " replay --out`: several for training seeds, start distributions, training-data"
+        " variants and a closed-loop folder) and the run's offline evaluation: accuracy"
+        " under near and uniform starts with grid-resampled intervals next to the paper's"
+        " numbers, the spread over seeds, accuracy by start ring, what each move did, the"
+        " ablation, provenance, confusion matrices, training curves, threshold sweep,"
+        " moves, an example episode.",
     )
     p.add_argument(
         "results", nargs="+", type=in_dir, metavar="RESULTS", help="replay results folders"
@@ -46,7 +49,20 @@ def run(args: argparse.Namespace) -> int:
     from avlogs.report import build_report
 
     path = build_report(
-        args.results, args.out, run_dir=args.run, n_boot=args.bootstrap, title=args.title
+        args.results,
+        args.out,
+        run_dir=args.run,
+        n_boot=args.bootstrap,
+        title=args.title,
+        command=getattr(args, "command", None) or _command(args),
     )
     print(json.dumps({"report": str(path)}) if args.json else f"report: {path}")
     return 0
+
+
+def _command(args: argparse.Namespace) -> list[str]:
+    """The command line of ``args`` (provenance), where the caller did not record it."""
+    argv = ["avlogs", "report", *(str(r) for r in args.results), "--out", str(args.out)]
+    if args.run is not None:
+        argv += ["--run", str(args.run)]
+    return [*argv, "--bootstrap", str(args.bootstrap), "--title", str(args.title)]

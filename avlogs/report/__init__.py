@@ -1,8 +1,10 @@
 """Reports for people: Markdown and self-contained HTML pages with PNG figures.
 
 :func:`build_report` turns replay results folders (and the run's offline evaluation)
-into the accuracy table next to the paper's numbers, with intervals that resample
-grids, the confusion matrices of the offline, passive and active modes, the training
+into the headline accuracy under near and uniform starts next to the paper's numbers,
+with intervals that resample grids, the spread over training seeds, accuracy by start
+ring, what each move did, the training-data ablation, the provenance, the confusion
+matrices of the offline, passive and active modes, the training
 curves, the threshold sweep, the distribution of moves and an example episode strip.
 """
 
@@ -18,6 +20,7 @@ if TYPE_CHECKING:
         plot_confusion_panels,
         plot_episode_strip,
         plot_moves,
+        plot_rings,
         plot_sweep,
     )
 
@@ -27,6 +30,7 @@ __all__ = [
     "plot_confusion_panels",
     "plot_episode_strip",
     "plot_moves",
+    "plot_rings",
     "plot_sweep",
     "verdict",
 ]

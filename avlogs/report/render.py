@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import base64
 import math
+import shlex
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from pathlib import Path
@@ -17,6 +18,8 @@ from typing import Any, Final
 
 import jinja2
 import pandas as pd
+
+from avlogs.eval.rings import ring_lower_edge
 
 __all__ = [
     "ReportPage",
@@ -50,7 +53,12 @@ class Table:
 
 @dataclass(frozen=True, slots=True)
 class ReportPage:
-    """Everything the report pages show, formatted (percentages, intervals, signs)."""
+    """Everything the report pages show, formatted (percentages, intervals, signs).
+
+    Optional sections are None (or empty) where the results cannot give them: ``rings``
+    without start rings, ``moves`` and ``hurting`` without ``steps.parquet``,
+    ``ablation`` with one training-data variant, ``seeds_note`` with one seed.
+    """
 
     title: str
     run: str
@@ -65,6 +73,21 @@ class ReportPage:
     reasons: Table
     sweep: Table | None
     fidelity: Table | None = None
+    provenance_line: str = ""
+    provenance: Table | None = None
+    provenance_results: Table | None = None
+    headline: Table | None = None
+    paper_caveat: str = ""
+    verdicts: tuple[tuple[str, tuple[str, ...]], ...] = ()
+    seeds_note: str = ""
+    main_starts: str = ""
+    rings: Table | None = None
+    rings_starts: str = ""
+    moves: Table | None = None
+    flips: str = ""
+    hurting: Table | None = None
+    ablation: Table | None = None
+    sweep_starts: str = ""
 
 
 def _fmt_pct(x: float | None) -> str:
@@ -76,7 +99,18 @@ def _fmt_num(x: float) -> str:
 
 
 def _interval(low: float, high: float) -> str:
+    """``38.0%–58.4%``, or ``–`` where the interval is undefined (one grid)."""
+    if any(v is None or math.isnan(v) for v in (low, high)):
+        return "–"
     return f"{_fmt_pct(low)}–{_fmt_pct(high)}"
+
+
+def _points(c: Mapping[str, Any], unit: str = "") -> str:
+    """A difference in points with its interval: ``+14.7 (95% CI +7.7 to +22.0)``."""
+    d, lo, hi = (_num(c[k]) for k in ("difference", "ci_low", "ci_high"))
+    if math.isnan(lo) or math.isnan(hi):
+        return f"{100 * d:+.1f}{unit} (no interval: one grid)"
+    return f"{100 * d:+.1f}{unit} (95% CI {100 * lo:+.1f} to {100 * hi:+.1f})"
 
 
 #: One column of a formatted table: its header, and how a record makes its cell.
@@ -84,6 +118,7 @@ _Column = tuple[str, Callable[[dict[str, Any]], str]]
 
 _ACCURACY: Final[tuple[_Column, ...]] = (
     ("mode", lambda r: str(r["mode"])),
+    ("starts", lambda r: str(r["starts"])),
     ("accuracy", lambda r: _fmt_pct(r["accuracy"])),
     ("95% CI", lambda r: _interval(r["ci_low"], r["ci_high"])),
     ("samples", lambda r: str(r["samples"])),
@@ -100,11 +135,7 @@ _FIDELITY: Final[tuple[_Column, ...]] = (
     ("grids", lambda r: str(r["flights"])),
     ("replay", lambda r: _fmt_pct(r["replay_accuracy"])),
     ("closed loop", lambda r: _fmt_pct(r["closed_loop_accuracy"])),
-    (
-        "replay − closed loop (95% CI)",
-        lambda r: f"{100 * r['difference']:+.1f} ({100 * r['ci_low']:+.1f} to"
-        f" {100 * r['ci_high']:+.1f})",
-    ),
+    ("replay − closed loop (points)", _points),
     ("same decision", lambda r: _fmt_pct(r["same_decision"])),
     ("same class", lambda r: _fmt_pct(r["same_class"])),
     ("end divergence", lambda r: f"{r['end_divergence_px']:.1f} px"),
@@ -127,6 +158,232 @@ def _table(frame: pd.DataFrame, columns: tuple[_Column, ...]) -> Table:
     )
 
 
+def _ci_cell(acc: Any, low: Any, high: Any, n: Any = None) -> str:
+    """``48.5% (38.0%–58.4%)``; the interval left out where it is NaN (one grid)."""
+    text = _fmt_pct(_num(acc))
+    if not (math.isnan(_num(low)) or math.isnan(_num(high))):
+        text += f" ({_interval(_num(low), _num(high))})"
+    return text if n is None else f"{text}, n={n}"
+
+
+def _num(value: Any) -> float:
+    return float("nan") if value is None else float(value)
+
+
+def _starts_name(starts: str) -> str:
+    return f"{starts} (paper's protocol)" if starts == "near" else str(starts)
+
+
+def _unique(values: Any) -> list[Any]:
+    return list(dict.fromkeys(values))
+
+
+def _headline(summary: Mapping[str, Any]) -> tuple[Table | None, str]:
+    """The headline table (rows modes, per start distribution its accuracy, CI and
+    seed spread; the paper's number and its caveat) and the note on seeds."""
+    records = list(summary.get("headline") or [])
+    if not records:
+        return None, ""
+    starts = _unique(r["starts"] for r in records)
+    modes = _unique(
+        m for m in ("offline", *summary.get("modes_present", ())) for r in records if r["mode"] == m
+    )
+    cell = {(r["starts"], r["mode"]): r for r in records}
+    many = {st: any((r["seeds"] or 0) > 1 for r in records if r["starts"] == st) for st in starts}
+    header: list[str] = ["mode"]
+    for st in starts:
+        header.append(f"{_starts_name(st)}: accuracy (95% CI)")
+        if many[st]:
+            header.append(f"{st}: seeds mean ± sd (min–max)")
+    header += ["paper", "caveat"]
+    rows = []
+    for mode in modes:
+        row = [mode]
+        for st in starts:
+            r = cell.get((st, mode))
+            row.append("–" if r is None else _ci_cell(r["accuracy"], r["ci_low"], r["ci_high"]))
+            if many[st]:
+                row.append("–" if r is None else _seed_cell(r))
+        paper = next(_num(r["paper"]) for r in records if r["mode"] == mode)
+        row += [_fmt_pct(paper), "" if math.isnan(paper) else str(summary["paper_caveat"])]
+        rows.append(tuple(row))
+    seeds = list(summary.get("seeds") or [])
+    note = ""
+    if any(many.values()):
+        note = (
+            f"{len(seeds)} training seeds ({', '.join(str(s) for s in seeds)}): the accuracy"
+            " pools their episodes, with the 95% interval of grids resampled; beside it the"
+            " mean ± sd (and min–max) of the seeds' own accuracies, which says how much"
+            " another training run would move the number."
+        )
+    return Table(tuple(header), tuple(rows)), note
+
+
+def _seed_cell(r: Mapping[str, Any]) -> str:
+    if (r["seeds"] or 0) < 2:
+        return "–"
+    mean, sd = _num(r["seed_mean"]), _num(r["seed_sd"])
+    return (
+        f"{_fmt_pct(mean)} ± {100 * sd:.1f} ({_interval(_num(r['seed_min']), _num(r['seed_max']))})"
+        f", {r['seeds']} seeds"
+    )
+
+
+def _rings(records: list[dict[str, Any]] | None) -> Table | None:
+    if not records:
+        return None
+    rings = sorted(_unique(r["start_ring"] for r in records), key=lambda x: (ring_lower_edge(x), x))
+    modes = _unique(r["mode"] for r in records)
+    cell = {(r["mode"], r["start_ring"]): r for r in records}
+    return Table(
+        ("mode", *(f"{ring} px" for ring in rings)),
+        tuple(
+            (
+                m,
+                *(
+                    "–"
+                    if (r := cell.get((m, ring))) is None
+                    else _ci_cell(r["accuracy"], r["ci_low"], r["ci_high"], r["episodes"])
+                    for ring in rings
+                ),
+            )
+            for m in modes
+        ),
+    )
+
+
+_MOVES: Final[tuple[_Column, ...]] = (
+    ("mode", lambda r: str(r["mode"])),
+    ("start ring", lambda r: f"{r['start_ring']} px"),
+    ("moves", lambda r: str(r["moves"])),
+    ("grids", lambda r: str(r["flights"])),
+    (
+        "raised p(true) (95% CI)",
+        lambda r: _ci_cell(r["improved"], r["improved_ci_low"], r["improved_ci_high"]),
+    ),
+    ("lowered p(true)", lambda r: _fmt_pct(_num(r["hurt"]))),
+    ("mean Δ p(true)", lambda r: f"{_num(r['mean_delta_p_true']):+.3f}"),
+    ("top class right → wrong", lambda r: _fmt_pct(_num(r["to_wrong"]))),
+    ("wrong → right", lambda r: _fmt_pct(_num(r["to_right"]))),
+)
+
+_HURTING: Final[tuple[_Column, ...]] = (
+    ("grid", lambda r: str(r["flight"])),
+    ("mode", lambda r: str(r["mode"])),
+    ("episode", lambda r: str(r["episode"])),
+    ("step", lambda r: str(r["step"])),
+    (
+        "cell from → to",
+        lambda r: f"({r['from_ix']}, {r['from_iy']}) → ({r['to_ix']}, {r['to_iy']})",
+    ),
+    (
+        "p(true) before → after",
+        lambda r: f"{_num(r['p_true_before']):.2f} → {_num(r['p_true_after']):.2f}",
+    ),
+    ("Δ p(true)", lambda r: f"{_num(r['delta_p_true']):+.2f}"),
+    ("start ring", lambda r: f"{r['start_ring']} px"),
+)
+
+
+def _flips(records: list[dict[str, Any]] | None) -> str:
+    """Per mode, the share of all its moves that turned the top class right → wrong."""
+    if not records:
+        return ""
+    parts = []
+    for mode in _unique(r["mode"] for r in records):
+        rs = [r for r in records if r["mode"] == mode]
+        n = sum(int(r["moves"]) for r in rs)
+        wrong = sum(_num(r["to_wrong"]) * int(r["moves"]) for r in rs)
+        right = sum(_num(r["to_right"]) * int(r["moves"]) for r in rs)
+        if n:
+            parts.append(
+                f"{mode} {_fmt_pct(wrong / n)} right → wrong, {_fmt_pct(right / n)} wrong →"
+                f" right (of {n} moves)"
+            )
+    return "; ".join(parts)
+
+
+def _ablation(records: list[dict[str, Any]] | None) -> Table | None:
+    if not records:
+        return None
+    variants = _unique(r["variant"] for r in records)
+    columns = _unique((r["mode"], r["starts"]) for r in records)
+    cell = {(r["variant"], r["mode"], r["starts"]): r for r in records}
+    return Table(
+        (
+            "variant",
+            *(m if st == "frames" else f"{m}, {st} starts" for m, st in columns),
+        ),
+        tuple(
+            (
+                v or "(unnamed)",
+                *(
+                    "–"
+                    if (r := cell.get((v, m, st))) is None
+                    else _ci_cell(r["accuracy"], r["ci_low"], r["ci_high"])
+                    for m, st in columns
+                ),
+            )
+            for v in variants
+        ),
+    )
+
+
+def _command(value: Any) -> str:
+    return shlex.join(str(v) for v in value) if isinstance(value, list) else "–"
+
+
+def _provenance(summary: Mapping[str, Any]) -> tuple[str, Table | None, Table | None]:
+    """The line at the top, the table of what made the report, and of each folder."""
+    prov = summary.get("provenance")
+    if not prov:
+        return "", None, None
+    seeds = ", ".join(str(s) for s in prov["train_seeds"]) or "not recorded"
+    manifests = (
+        "; ".join(
+            f"{m['manifest']} (sha256 {m['manifest_sha256'] or 'not recorded'})"
+            for m in prov["manifests"]
+        )
+        or "not recorded"
+    )
+    starts = ", ".join(prov["starts"])
+    variants = ", ".join(v or "(unnamed)" for v in prov["variants"])
+    line = (
+        f"avlogs {prov['avlogs_version']}, report made {prov['created']}; training"
+        f" seeds {seeds}; training-data variants {variants}; start distributions {starts};"
+        f" manifest {manifests}."
+    )
+    about = Table(
+        ("item", "value"),
+        (
+            ("avlogs version", str(prov["avlogs_version"])),
+            ("report made", str(prov["created"])),
+            ("report command", _command(prov["command"])),
+            ("training seeds", seeds),
+            ("training-data variants", variants),
+            ("start distributions", starts),
+            ("manifest", manifests),
+        ),
+    )
+    folders = Table(
+        ("results", "engine", "starts", "seeds", "variant", "made", "avlogs", "command"),
+        tuple(
+            (
+                str(f["folder"]),
+                str(f["engine"]),
+                ", ".join(f["starts"]),
+                ", ".join(str(s) for s in f["train_seeds"]) or "–",
+                ", ".join(v or "(unnamed)" for v in f["variants"]),
+                str(f["created"] or "–"),
+                str(f["avlogs_version"] or "–"),
+                _command(f["command"]),
+            )
+            for f in prov["results"]
+        ),
+    )
+    return line, about, folders
+
+
 def build_page(
     summary: Mapping[str, Any],
     acc: pd.DataFrame,
@@ -139,24 +396,31 @@ def build_page(
     """Format the report's numbers for the templates.
 
     Args:
-        summary: What ``summary.json`` holds (title, threshold, class names, comparisons
-            with ``difference``, ``ci_low``, ``ci_high`` as fractions).
-        acc: The accuracy table, one row per mode (fractions; NaN where not defined).
+        summary: What ``summary.json`` holds (title, threshold, class names, headline,
+            verdicts per start distribution, comparisons with ``difference``,
+            ``ci_low``, ``ci_high`` as fractions, rings, move effects, ablation,
+            provenance); sections it lacks are left out.
+        acc: The accuracy table of the main start distribution, one row per mode
+            (fractions; NaN where not defined).
         per_class: Per mode, :func:`~avlogs.eval.metrics.classification_table` (rows
             classes, a ``recall`` column).
         reasons: Per mode, how many episodes ended for each reason.
         sweep: The active threshold sweep, or None where only one threshold was replayed.
         cfg: The replay config (``run``, ``checkpoint``, ``flights``).
-        verdict: The sentence on active vs passive.
+        verdict: The sentence on active vs passive (main start distribution).
     """
     modes = list(per_class)
     classes = list(summary["class_names"])
     all_reasons = sorted({k for r in reasons.values() for k in r})
     comparisons = tuple(
-        f"{name}: {100 * c['difference']:+.1f} points (95% CI"
-        f" {100 * c['ci_low']:+.1f} to {100 * c['ci_high']:+.1f})"
-        for name, c in summary["comparisons"].items()
+        f"{name}: {_points(c, ' points')}" for name, c in summary["comparisons"].items()
     )
+    headline, seeds_note = _headline(summary)
+    line, about, folders = _provenance(summary)
+    verdicts = tuple(
+        (_starts_name(st), tuple(lines)) for st, lines in (summary.get("verdicts") or {}).items()
+    )
+    moves = summary.get("move_effects")
     return ReportPage(
         title=str(summary["title"]),
         run=str(cfg.get("run")),
@@ -184,6 +448,25 @@ def build_page(
             if not summary.get("fidelity")
             else _table(pd.DataFrame(summary["fidelity"]), _FIDELITY)
         ),
+        provenance_line=line,
+        provenance=about,
+        provenance_results=folders,
+        headline=headline,
+        paper_caveat=str(summary.get("paper_caveat", "")),
+        verdicts=verdicts,
+        seeds_note=seeds_note,
+        main_starts=str(summary.get("main_starts", "")),
+        rings=_rings(summary.get("rings")),
+        rings_starts=str(summary.get("rings_starts") or ""),
+        moves=None if not moves else _table(pd.DataFrame(moves), _MOVES),
+        flips=_flips(moves),
+        hurting=(
+            None
+            if not summary.get("hurting_moves")
+            else _table(pd.DataFrame(summary["hurting_moves"]), _HURTING)
+        ),
+        ablation=_ablation(summary.get("ablation")),
+        sweep_starts=str(summary.get("sweep_starts") or ""),
     )
 
 

@@ -16,10 +16,21 @@ from avlogs.perception import PerceptionConfig
 from avlogs.replay.engine import EpisodeConfig
 from avlogs.replay.episodes import save_episode
 from avlogs.replay.index import build_view_index
-from avlogs.replay.results import save_results
+from avlogs.replay.results import STEP_COLUMNS, STEPS_FILE, save_results
 from avlogs.replay.run import RESULT_COLUMNS, ReplayConfig, replay
 from avlogs.replay.views import ViewPerceiver
 from tests.conftest import render_grid_and_free
+
+#: Columns of results tables that earlier releases did not write.
+LATER_COLUMNS = (
+    "starts",
+    "start_x_px",
+    "start_y_px",
+    "start_ring",
+    "start_share",
+    "train_seed",
+    "variant",
+)
 
 #: The replays' main threshold (the report's accuracy table) and the active sweep's other.
 MAIN_THRESHOLD = 0.9
@@ -92,11 +103,19 @@ def replayed(tmp_path_factory: pytest.TempPathFactory) -> Path:
     return folder
 
 
+#: Start rings the table factory cycles through, innermost first.
+RINGS = ("0-60", "60-120", "120-180", "180-240", "240+")
+
+
 @pytest.fixture
 def make_results(tmp_path: Path) -> Callable[..., Path]:
     """Return a factory writing a results folder from a table built here (no replay).
 
-    Every row has all of :data:`RESULT_COLUMNS`; ``correct`` is drawn per episode.
+    Every row has all of :data:`RESULT_COLUMNS`; ``correct`` is drawn per episode, the
+    start ring cycles through :data:`RINGS` (all of them with ``uniform`` starts, the
+    inner two with ``near``). ``steps=True`` writes ``steps.parquet`` too (one row per
+    step, ``p_true`` drawn); ``legacy=True`` writes a table of an earlier release (without
+    the start, seed and variant columns) and a config without provenance.
     """
 
     def factory(
@@ -106,16 +125,26 @@ def make_results(tmp_path: Path) -> Callable[..., Path]:
         episodes: int = 5,
         seed: int = 0,
         run: Path | None = None,
+        *,
+        starts: str = "uniform",
+        train_seed: int = 0,
+        variant: str = "default",
+        steps: bool = False,
+        legacy: bool = False,
+        p_correct: float = 0.6,
+        name: str | None = None,
     ) -> Path:
         rng = np.random.default_rng(seed)
-        rows = []
+        rings = RINGS if starts == "uniform" else RINGS[:2]
+        rows, step_rows = [], []
         for f in range(flights):
             label = class_names[f % len(class_names)]
             wrong = class_names[(f + 1) % len(class_names)]
             for mode in modes:
                 for e in range(episodes):
-                    correct = bool(rng.random() < 0.6)
+                    correct = bool(rng.random() < p_correct)
                     moves = 0 if mode == "passive" else int(rng.integers(0, 4))
+                    ring = rings[e % len(rings)]
                     rows.append(
                         {
                             "flight": f"grid-{f:02d}",
@@ -139,16 +168,67 @@ def make_results(tmp_path: Path) -> Callable[..., Path]:
                             "end_reason": "stop" if mode == "passive" else "threshold",
                             "steps": moves + 1,
                             "seed": seed,
+                            "engine": "replay",
+                            "end_x_px": 40.0 * moves,
+                            "end_y_px": 0.0,
+                            "starts": starts,
+                            "start_x_px": 30.0 + 60.0 * RINGS.index(ring),
+                            "start_y_px": 0.0,
+                            "start_ring": ring,
+                            "start_share": 1.0 if starts == "near" else float("nan"),
+                            "train_seed": train_seed,
+                            "variant": variant,
                         }
                     )
+                    for k in range(moves + 1):
+                        p_true = float(rng.random())
+                        step_rows.append(
+                            {
+                                "flight": f"grid-{f:02d}",
+                                "label": label,
+                                "mode": mode,
+                                "threshold": MAIN_THRESHOLD,
+                                "starts": starts,
+                                "train_seed": train_seed,
+                                "variant": variant,
+                                "episode": e,
+                                "step": k,
+                                "ix": k,
+                                "iy": 0,
+                                "p_true": p_true,
+                                "p_top": max(p_true, 1 - p_true),
+                                "top": label if p_true >= 0.5 else wrong,
+                                "belief_true": p_true,
+                                "start_ring": ring,
+                            }
+                        )
         table = pd.DataFrame(rows, columns=list(RESULT_COLUMNS))
-        config = {
+        config: dict[str, object] = {
             "class_names": list(class_names),
             "thresholds": [MAIN_THRESHOLD],
             "run": str(run if run is not None else tmp_path / "no-run"),
             "checkpoint": "best",
             "flights": [f"grid-{f:02d}.mcap" for f in range(flights)],
         }
-        return save_results(tmp_path / f"results-{seed}", table, config)
+        if legacy:
+            table = table.drop(columns=list(LATER_COLUMNS))
+        else:
+            config |= {
+                "avlogs_version": "0.1.0",
+                "created": "2025-01-02T03:04:05+00:00",
+                "command": ["avlogs", "replay", "--starts", starts],
+                "manifest": "data/manifest.yaml",
+                "manifest_sha256": "ab" * 32,
+                "train_seed": train_seed,
+                "variant": variant,
+                "starts": starts,
+            }
+        folder = tmp_path / (name or f"results-{seed}-{starts}-{train_seed}-{variant}")
+        save_results(folder, table, config)
+        if steps:
+            pd.DataFrame(step_rows, columns=list(STEP_COLUMNS)).to_parquet(
+                folder / STEPS_FILE, index=False
+            )
+        return folder
 
     return factory

@@ -23,15 +23,21 @@ XHTML = "{http://www.w3.org/1999/xhtml}"
 
 #: Every section of a report with an offline evaluation, curves, a sweep and episodes.
 ALL_SECTIONS = [
-    "## Accuracy",
+    "## Headline: accuracy by start distribution",
+    "## Accuracy details (uniform starts)",
+    "## Accuracy by start ring (uniform starts)",
     "## Confusion matrices (rows true, columns predicted)",
-    "## Per-class recall",
-    "## Why episodes ended",
+    "## Per-class recall (uniform starts)",
+    "## Why episodes ended (uniform starts)",
     "## Training curves",
-    "## Threshold sweep (active)",
+    "## Threshold sweep (active, uniform starts)",
     "## Moves",
     "## An active episode (salient region circled, move as an arrow)",
+    "## Provenance",
 ]
+
+#: Figures of that report.
+ALL_FIGURES = ("confusions", "rings", "curves", "sweep", "moves", "strip")
 
 
 def parse_strict(path: Path) -> Any:
@@ -60,7 +66,7 @@ def test_html_is_valid_and_self_contained(report: Path):
     tree = parse_strict(report / "report.html")
     summary = json.loads((report / "summary.json").read_text())
     images = [e.get("src") for e in tree.iter(f"{XHTML}img")]
-    assert len(images) == len(summary["figures"]) == 5
+    assert len(images) == len(summary["figures"]) == len(ALL_FIGURES)
     assert all(src.startswith("data:image/png;base64,") for src in images)
     assert not [e for e in tree.iter() if e.get("href")]  # nothing to fetch
     # List items sit in a list; tables have a head and a body.
@@ -69,7 +75,8 @@ def test_html_is_valid_and_self_contained(report: Path):
     assert len(items) == len(summary["comparisons"]) == 3
     assert all(parents[li].tag == f"{XHTML}ul" for li in items)
     tables = list(tree.iter(f"{XHTML}table"))
-    assert len(tables) == 4
+    # headline, details, rings, recall, end reasons, sweep, provenance and its folders
+    assert len(tables) == 8
     assert all(len(t.findall(f"{XHTML}thead/{XHTML}tr/{XHTML}th")) > 1 for t in tables)
 
 
@@ -86,9 +93,9 @@ def test_markdown_has_every_section_and_the_html_the_same(report: Path):
     assert headings(md) == ["# A <b>tiny</b> & real report", *ALL_SECTIONS]
     tree = parse_strict(report / "report.html")
     assert texts(tree, "h2") == [h.removeprefix("## ") for h in ALL_SECTIONS]
-    for name in ("confusions", "curves", "sweep", "moves", "strip"):
+    for name in ALL_FIGURES:
         assert f"]({name}.png)" in md and (report / f"{name}.png").is_file()
-    assert md.endswith("(strip.png)\n") and "\n\n\n" not in md
+    assert "\n\n\n" not in md and md.endswith("|\n")
 
 
 def test_numbers_agree_with_the_results(replayed: Path, report: Path):
@@ -110,7 +117,7 @@ def test_numbers_agree_with_the_results(replayed: Path, report: Path):
         assert r["decided"] == pytest.approx(t["decided"].mean())
         assert r["mean_moves"] == pytest.approx(t["moves"].mean())
         assert r["paper"] == PAPER_ACCURACY.get(mode)  # None where the paper has none
-        assert f"| {mode} | {100 * r['accuracy']:.1f}% |" in md
+        assert f"| {mode} | uniform | {100 * r['accuracy']:.1f}% |" in md
         assert summary["end_reasons"][mode] == t["end_reason"].value_counts().to_dict()
     assert [r["threshold"] for r in summary["sweep"]] == [SWEEP_THRESHOLD, MAIN_THRESHOLD]
     assert summary["sweep"][1]["accuracy"] == pytest.approx(rows["active"]["accuracy"])
@@ -134,10 +141,13 @@ def test_report_of_tables_escapes_and_skips_absent_sections(make_results, tmp_pa
     md = (tmp_path / "rep" / "report.md").read_text()
     assert headings(md) == [
         "# passive <only>",
-        "## Accuracy",
+        "## Headline: accuracy by start distribution",
+        "## Accuracy details (uniform starts)",
+        "## Accuracy by start ring (uniform starts)",
         "## Confusion matrices (rows true, columns predicted)",
-        "## Per-class recall",
-        "## Why episodes ended",
+        "## Per-class recall (uniform starts)",
+        "## Why episodes ended (uniform starts)",
+        "## Provenance",
     ]
     assert "**Active and passive were not both replayed.**" in md
     tree = parse_strict(tmp_path / "rep" / "report.html")
