@@ -1,12 +1,15 @@
 """``avlogs pipeline --preset demo --out runs/demo``: the whole experiment in one command.
 
-Stages: simulate (or regenerate the committed manifest) → train → offline eval →
-passive / active / random / oracle replays (with an active threshold sweep) → the first
-episodes of each grid flown in closed loop (passive, active) → report (with the replay
-fidelity) → a rerun recording of a few episodes. Each stage runs the same code as its own verb and
-records a marker ``OUT/.stages/NAME.json`` holding the key of its inputs; a rerun skips
-every stage whose marker matches and whose outputs exist, so an interrupted pipeline
-resumes where it stopped (training itself resumes from its last complete epoch).
+Stages: simulate (or regenerate the committed manifest) → per training seed (``--seeds``):
+train → offline eval → replays of every mode from uniform starts (with an active
+threshold sweep) and from near starts (the paper's protocol) → the first episodes of
+each grid flown in closed loop (first seed) → with ``--ablation``, the same for a model
+trained on the centred free flights only → report (with the replay fidelity, the seeds'
+spread and the ablation) → a rerun recording of a few episodes. Each stage runs the same
+code as its own verb and records a marker ``OUT/.stages/NAME.json`` holding the key of
+its inputs; a rerun skips every stage whose marker matches and whose outputs exist, so
+an interrupted pipeline resumes where it stopped (training itself resumes from its last
+complete epoch).
 """
 
 from __future__ import annotations
@@ -14,7 +17,10 @@ from __future__ import annotations
 import argparse
 import contextlib
 import json
+import shutil
 import sys
+from dataclasses import asdict
+from functools import partial
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
@@ -33,6 +39,7 @@ from avlogs.cli.stages import (
     Stages,
     run_stage,
     run_verb_in_process,
+    stale_marker,
 )
 from avlogs.errors import ConfigError
 
@@ -69,6 +76,20 @@ def add_parser(sub: Any) -> None:
     )
     p.add_argument("--seed", type=seed, default=0, help="dataset seed (preset datasets)")
     p.add_argument(
+        "--seeds",
+        type=_seeds,
+        default=(0,),
+        metavar="S1,S2,...",
+        help="training seeds: one model per seed, each replayed; the report gives the mean"
+        " and spread across them (default 0)",
+    )
+    p.add_argument(
+        "--ablation",
+        action="store_true",
+        help="also train (first seed) on the centred free flights only and report beside"
+        " the default training views",
+    )
+    p.add_argument(
         "--workers",
         type=integer(1, 256),
         default=2,
@@ -79,6 +100,62 @@ def add_parser(sub: Any) -> None:
     p.add_argument("--no-view", action="store_true", help="skip the rerun recording")
     p.add_argument("--quiet", action="store_true", help="no progress lines")
     p.add_argument("--json", action="store_true", help="print where the outputs are as JSON")
+
+
+def _seeds(text: str) -> tuple[int, ...]:
+    """argparse type of ``--seeds``: distinct seeds, comma-separated."""
+    values = []
+    for part in text.split(","):
+        values.append(seed(part.strip()))
+    if len(set(values)) != len(values):
+        raise argparse.ArgumentTypeError(f"{text!r} repeats a seed; give each seed once.")
+    if len(values) > 20:
+        raise argparse.ArgumentTypeError(f"{text!r} gives {len(values)} seeds; at most 20.")
+    return tuple(values)
+
+
+def _tune(
+    run_dir: Path,
+    manifest: Path,
+    root: Path,
+    starts: str,
+    preset: dict[str, Any],
+    out: Path,
+    cache: Path,
+    shared: Executor,
+) -> None:
+    """Choose active-plus's settings on the manifest's validation grids (never the test
+    grids) for ``starts``; write ``out`` (``tuning-STARTS.json``)."""
+    from avlogs.io.atomic import write_atomic
+    from avlogs.io.jsonutil import dumps_strict
+    from avlogs.replay.controllers import ActivePlusConfig
+    from avlogs.replay.engine import EpisodeConfig
+    from avlogs.replay.experiment import grid_flights
+    from avlogs.replay.model import perceiver_from_run
+    from avlogs.replay.run import ReplayConfig
+    from avlogs.replay.tune import choose_on_validation
+
+    base = ReplayConfig(
+        episode=EpisodeConfig(threshold=preset["threshold"]),
+        episodes_per_grid=preset["episodes_per_grid"],
+        starts=starts,
+    )
+    try:
+        flights = grid_flights(manifest, root, "val")
+    except ConfigError:  # no validation grids (the tiny preset): the documented prior
+        record = {
+            "chosen": asdict(ActivePlusConfig()),
+            "note": f"{manifest} has no validation grid scans: active-plus runs on its"
+            " defaults, chosen on nothing.",
+        }
+    else:
+        start = getattr(shared, "start", None)
+        if callable(start):
+            start()
+        perceiver = perceiver_from_run(run_dir)
+        tuned = choose_on_validation(flights, perceiver, base, cache_dir=cache, workers=shared)
+        record = tuned.to_dict()
+    write_atomic(out, dumps_strict(record, indent=1, default=str))
 
 
 def _argv(*parts: object) -> list[str]:
@@ -138,32 +215,76 @@ def _run_stages(args: argparse.Namespace, shared: Executor) -> tuple[Path, Path,
         sim_key = {"preset": args.preset, "seed": args.seed}
     sim += ["--workers", str(args.workers), *ex, *q]
     run_stage(ctx, "simulate", sim_key, [data], lambda: _on_executor(shared, sim))
-    run_dir = out / "run"
-    train_key = {**sim_key, "preset": args.preset}
-    resume = ["--resume"] if (run_dir / "config.json").exists() else []
-    train = _argv("train", "--manifest", used_manifest, "--root", data, "--out", run_dir)
-    train += [*_argv("--preset", args.preset, "--threads", args.threads), *resume, *q]
-    best = run_dir / "checkpoints" / "best.json"
-    run_stage(ctx, "train", train_key, [best], lambda: run_verb_in_process(train))
-    evaluate = ["eval", "--mode", "offline", "--run", str(run_dir), *q]
-    offline = run_dir / "eval_offline" / "offline.json"
-    run_stage(ctx, "eval", train_key, [offline], lambda: run_verb_in_process(evaluate))
-    replay_dir = out / "replay"
-    sweep = ",".join(str(t) for t in preset["sweep"] if t != preset["threshold"])
-    replay_key = {
-        **train_key,
-        "episodes": preset["episodes_per_grid"],
-        "threshold": preset["threshold"],
-        "sweep": sweep,
-    }
-    replay = _argv("replay", "--run", run_dir, "--manifest", used_manifest, "--root", data)
-    replay += _argv("--out", replay_dir, "--mode", "passive,active,random,oracle")
-    replay += _argv("--threshold", preset["threshold"], "--sweep", sweep, "--workers", args.workers)
-    replay += _argv("--episodes-per-grid", preset["episodes_per_grid"])
-    replay += [*_argv("--save-episodes", preset["save_episodes"]), *ex, *q]
-    results = replay_dir / "results.parquet"
-    run_stage(ctx, "replay", replay_key, [results], lambda: _on_executor(shared, replay))
+    results: list[Path] = []
+    first: dict[str, Path] = {}
+    arms = [(sd, str(preset.get("variant", "default")), None) for sd in args.seeds]
+    if args.ablation and preset.get("ablation_flights"):
+        arms.append((args.seeds[0], "centred", preset["ablation_flights"]))
+    for n, (sd, variant, pattern) in enumerate(arms):
+        tag = "" if n == 0 else (f"-seed{sd}" if pattern is None else f"-{variant}")
+        run_dir = out / f"run{tag}"
+        train_key = {**sim_key, "preset": args.preset, "train_seed": sd, "variant": variant}
+        if stale_marker(ctx, f"train{tag}", train_key) and run_dir.exists():
+            shutil.rmtree(run_dir)  # trained on other inputs: not a run to resume
+        resume = ["--resume"] if (run_dir / "config.json").exists() else []
+        train = _argv("train", "--manifest", used_manifest, "--root", data, "--out", run_dir)
+        train += _argv("--preset", args.preset, "--threads", args.threads, "--seed", sd)
+        train += ["--variant", variant]
+        if pattern is not None:
+            train += ["--train-flights", pattern]
+        best = run_dir / "checkpoints" / "best.json"
+        run_stage(
+            ctx,
+            f"train{tag}",
+            train_key,
+            [best],
+            partial(run_verb_in_process, [*train, *resume, *q]),
+        )
+        evaluate = ["eval", "--mode", "offline", "--run", str(run_dir), *q]
+        offline = run_dir / "eval_offline" / "offline.json"
+        run_stage(ctx, f"eval{tag}", train_key, [offline], partial(run_verb_in_process, evaluate))
+        for starts in ("uniform", "near"):
+            name = "replay" + ("" if starts == "uniform" else f"-{starts}") + tag
+            replay_dir = out / name
+            # active-plus's settings, chosen on the validation grids for these starts.
+            tuning = out / f"tuning-{starts}{tag}.json"
+            tune_key = {**train_key, "starts": starts, "episodes": preset["episodes_per_grid"]}
+            tune = partial(
+                _tune, run_dir, used_manifest, data, starts, preset, tuning, out / "cache", shared
+            )
+            run_stage(ctx, f"tune-{starts}{tag}", tune_key, [tuning], tune)
+            plus = json.loads(tuning.read_text())["chosen"]
+            drop = "off" if plus["max_drop"] is None else plus["max_drop"]
+            sweep = preset["sweep"] if starts == "uniform" else ()
+            sweep_text = ",".join(str(t) for t in sweep if t != preset["threshold"])
+            replay_key = {
+                **train_key,
+                "episodes": preset["episodes_per_grid"],
+                "threshold": preset["threshold"],
+                "sweep": sweep_text,
+                "starts": starts,
+                "active_plus": plus,
+            }
+            replay = _argv("replay", "--run", run_dir, "--manifest", used_manifest, "--root", data)
+            replay += _argv(
+                "--out", replay_dir, "--mode", "passive,active,active-plus,random,oracle"
+            )
+            replay += _argv("--plus-min-strength", plus["min_relative_strength"])
+            replay += _argv("--plus-max-drop", drop)
+            replay += _argv("--threshold", preset["threshold"], "--workers", args.workers)
+            replay += _argv("--sweep", sweep_text) if sweep_text else []
+            replay += _argv("--episodes-per-grid", preset["episodes_per_grid"], "--starts", starts)
+            replay += _argv("--cache-dir", out / "cache")
+            if n == 0 and starts == "uniform":
+                replay += _argv("--save-episodes", preset["save_episodes"])
+            replay += [*ex, *q]
+            table = replay_dir / "results.parquet"
+            run_stage(ctx, name, replay_key, [table], partial(_on_executor, shared, replay))
+            results.append(replay_dir)
+            first.setdefault(starts, replay_dir)
     # The first episodes of each grid flown in closed loop: the report's replay fidelity.
+    run_dir = out / "run"
+    replay_key = {**sim_key, "preset": args.preset, "train_seed": args.seeds[0]}
     flown_dir, k = out / "closed-loop", preset["closed_loop_episodes"]
     flown = _argv("replay", "--run", run_dir, "--manifest", used_manifest, "--root", data)
     flown += _argv(
@@ -171,19 +292,20 @@ def _run_stages(args: argparse.Namespace, shared: Executor) -> tuple[Path, Path,
     )
     flown += _argv("--episodes-per-grid", preset["episodes_per_grid"], "--only-first", k)
     flown += [*_argv("--engine", "closed-loop", "--workers", args.workers), *ex, *q]
-    flown_key = {**replay_key, "closed_loop_episodes": k}
+    flown_key = {**replay_key, "closed_loop_episodes": k, "episodes": preset["episodes_per_grid"]}
     flown_out = [flown_dir / "results.parquet"]
     run_stage(ctx, "closed-loop", flown_key, flown_out, lambda: _on_executor(shared, flown))
     report_dir = out / "report"
     title = f"avlogs {args.preset} pipeline"
-    report = _argv("report", replay_dir, flown_dir, "--out", report_dir)
+    report = _argv("report", *results, flown_dir, "--out", report_dir)
     report += _argv("--bootstrap", preset["bootstrap"])
     report += ["--title", title]
     page = report_dir / "report.html"
-    run_stage(ctx, "report", flown_key, [page], lambda: run_verb_in_process(report))
+    report_key = {**flown_key, "results": [str(r) for r in results], "arms": str(arms)}
+    run_stage(ctx, "report", report_key, [page], lambda: run_verb_in_process(report))
     rrd = report_dir / "episodes.rrd"
-    episodes = sorted((replay_dir / "episodes").glob("*-active-*.mcap"))
+    episodes = sorted((first["uniform"] / "episodes").glob("*-active-*.mcap"))
     if not args.no_view and episodes:
         view = ["view", *map(str, episodes), "--out", str(rrd), *q]
-        run_stage(ctx, "view", replay_key, [rrd], lambda: run_verb_in_process(view))
+        run_stage(ctx, "view", flown_key, [rrd], lambda: run_verb_in_process(view))
     return out, page, rrd

@@ -27,6 +27,7 @@ __all__ = [
     "run_stage",
     "run_verb_in_process",
     "stage_key",
+    "stale_marker",
 ]
 
 #: Pipeline presets: the dataset, training and replay settings of each.
@@ -48,6 +49,10 @@ PIPELINE_PRESETS: Final[dict[str, dict[str, Any]]] = {
         "save_episodes": 3,
         "bootstrap": 2000,
         "closed_loop_episodes": 12,
+        # The default model trains on every train flight: the centred free flights and
+        # those "as flown" (docs/sim.md); --ablation: on the centred ones only.
+        "variant": "as-flown",
+        "ablation_flights": "*-free*",
     },
     "paper": {
         "dataset": "preset",
@@ -101,6 +106,16 @@ def run_stage(
     record = {"key": k, "inputs": key, "seconds": round(time.time() - t0, 1)}
     write_atomic(marker, dumps_strict(record, default=str))
     ctx.log(f"{name}: done in {time.time() - t0:.0f} s")
+
+
+def stale_marker(ctx: Stages, name: str, key: dict[str, Any]) -> bool:
+    """Whether stage ``name`` finished before on inputs other than ``key`` (so its outputs,
+    e.g. a trained run, must not be resumed)."""
+    marker = ctx.out / ".stages" / f"{name}.json"
+    try:
+        return bool(json.loads(marker.read_text()).get("key") != stage_key(key))
+    except (OSError, ValueError):
+        return False
 
 
 def run_verb_in_process(argv: list[str]) -> None:

@@ -32,7 +32,7 @@ def test_pipeline_outputs(tiny_pipeline: Path):
         assert (report / name).exists(), name
     summary = json.loads((report / "summary.json").read_text())
     modes = [r["mode"] for r in summary["accuracy"]]
-    assert modes == ["offline", "passive", "active", "random", "oracle"]
+    assert modes == ["offline", "passive", "active", "active-plus", "random", "oracle"]
     assert summary["sweep"] and len(summary["sweep"]) == 3  # 0.5, 0.7 and the main 0.9
     fidelity = {r["mode"]: r for r in summary["fidelity"]}
     assert set(fidelity) == {"passive", "active"}
@@ -42,7 +42,13 @@ def test_pipeline_outputs(tiny_pipeline: Path):
     html = (report / "report.html").read_text()
     assert "data:image/png;base64," in html and "<table>" in html  # self-contained
     table = pd.read_parquet(tiny_pipeline / "replay" / "results.parquet")
-    assert set(table["mode"]) == {"passive", "active", "random", "oracle"}
+    assert set(table["mode"]) == {"passive", "active", "active-plus", "random", "oracle"}
+    assert set(table["starts"]) == {"uniform"}
+    near = pd.read_parquet(tiny_pipeline / "replay-near" / "results.parquet")
+    assert set(near["starts"]) == {"near"} and (near["start_share"] >= 0.95).all()
+    steps = pd.read_parquet(tiny_pipeline / "replay" / "steps.parquet")
+    assert len(steps) == int(table["steps"].sum())  # a row per step of every episode
+    assert json.loads((tiny_pipeline / "tuning-near.json").read_text())["chosen"]
     config = json.loads((tiny_pipeline / "replay" / "config.json").read_text())
     assert config["sweep"] == [0.5, 0.7] and config["thresholds"] == [0.9]
     # The pipeline's recording of active episodes, and replay's own of every saved one.
@@ -158,4 +164,13 @@ def test_walkthrough_notebook_runs_headless(tiny_pipeline: Path, tmp_path: Path,
     client.execute()
     outputs = [o for c in nb.cells if c.cell_type == "code" for o in c.get("outputs", [])]
     assert not [o for o in outputs if o.get("output_type") == "error"]
-    assert (tmp_path / "confusion_active.png").exists()
+    # The confusion matrix and the episode's views are shown inline, nothing is written
+    # into the working folder, and no absolute path of this machine is printed.
+    images = [o for o in outputs if "image/png" in o.get("data", {})]
+    assert len(images) == 2
+    assert list(tmp_path.iterdir()) == []
+    text = "".join(
+        str(o.get("text", "")) + str(o.get("data", {}).get("text/plain", "")) for o in outputs
+    )
+    assert str(tiny_pipeline) not in text and "moves, ended by" in text
+    assert " 0 moves" not in text  # the episode shown moves
