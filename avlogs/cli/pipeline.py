@@ -125,7 +125,12 @@ def _tune(
     shared: Executor,
 ) -> None:
     """Choose active-plus's settings on the manifest's validation grids (never the test
-    grids) for ``starts``; write ``out`` (``tuning-STARTS.json``)."""
+    grids) for ``starts``: its stopping rules and how it fuses the views it saw (``none``,
+    ``mean``, ``product``); write ``out`` (``tuning-STARTS.json``).
+
+    Each fusion gets :func:`~avlogs.replay.tune.choose_on_validation`'s best stopping
+    rules; the fusion with the highest validation accuracy wins (ties: fewer moves, then
+    the order none, mean, product)."""
     from avlogs.io.atomic import write_atomic
     from avlogs.io.jsonutil import dumps_strict
     from avlogs.replay.controllers import ActivePlusConfig
@@ -135,16 +140,12 @@ def _tune(
     from avlogs.replay.run import ReplayConfig
     from avlogs.replay.tune import choose_on_validation
 
-    base = ReplayConfig(
-        episode=EpisodeConfig(threshold=preset["threshold"]),
-        episodes_per_grid=preset["episodes_per_grid"],
-        starts=starts,
-    )
     try:
         flights = grid_flights(manifest, root, "val")
     except ConfigError:  # no validation grids (the tiny preset): the documented prior
-        record = {
+        record: dict[str, Any] = {
             "chosen": asdict(ActivePlusConfig()),
+            "fusion": "none",
             "note": f"{manifest} has no validation grid scans: active-plus runs on its"
             " defaults, chosen on nothing.",
         }
@@ -153,8 +154,25 @@ def _tune(
         if callable(start):
             start()
         perceiver = perceiver_from_run(run_dir)
-        tuned = choose_on_validation(flights, perceiver, base, cache_dir=cache, workers=shared)
-        record = tuned.to_dict()
+        by_fusion = []
+        for fusion in ("none", "mean", "product"):
+            base = ReplayConfig(
+                episode=EpisodeConfig(threshold=preset["threshold"], fusion=fusion),
+                episodes_per_grid=preset["episodes_per_grid"],
+                starts=starts,
+            )
+            tuned = choose_on_validation(flights, perceiver, base, cache_dir=cache, workers=shared)
+            row = tuned.table[tuned.table["chosen"]].iloc[0]
+            by_fusion.append((float(row["accuracy"]), -float(row["mean_moves"]), fusion, tuned))
+        best = max(by_fusion, key=lambda b: (b[0], b[1], -("none", "mean", "product").index(b[2])))
+        record = {
+            "chosen": asdict(best[3].chosen),
+            "fusion": best[2],
+            "validation_accuracy": best[0],
+            "rule": "per fusion the best stopping rules on validation accuracy (ties: fewer"
+            " moves); then the fusion with the highest validation accuracy",
+            "by_fusion": {f: t.to_dict() for _a, _m, f, t in by_fusion},
+        }
     write_atomic(out, dumps_strict(record, indent=1, default=str))
 
 
@@ -249,11 +267,13 @@ def _run_stages(args: argparse.Namespace, shared: Executor) -> tuple[Path, Path,
             # active-plus's settings, chosen on the validation grids for these starts.
             tuning = out / f"tuning-{starts}{tag}.json"
             tune_key = {**train_key, "starts": starts, "episodes": preset["episodes_per_grid"]}
+            tune_key["fusions"] = ["none", "mean", "product"]
             tune = partial(
                 _tune, run_dir, used_manifest, data, starts, preset, tuning, out / "cache", shared
             )
             run_stage(ctx, f"tune-{starts}{tag}", tune_key, [tuning], tune)
-            plus = json.loads(tuning.read_text())["chosen"]
+            tuned = json.loads(tuning.read_text())
+            plus, fusion = tuned["chosen"], tuned.get("fusion", "none")
             drop = "off" if plus["max_drop"] is None else plus["max_drop"]
             sweep = preset["sweep"] if starts == "uniform" else ()
             sweep_text = ",".join(str(t) for t in sweep if t != preset["threshold"])
@@ -263,23 +283,30 @@ def _run_stages(args: argparse.Namespace, shared: Executor) -> tuple[Path, Path,
                 "threshold": preset["threshold"],
                 "sweep": sweep_text,
                 "starts": starts,
-                "active_plus": plus,
             }
-            replay = _argv("replay", "--run", run_dir, "--manifest", used_manifest, "--root", data)
-            replay += _argv(
-                "--out", replay_dir, "--mode", "passive,active,active-plus,random,oracle"
-            )
-            replay += _argv("--plus-min-strength", plus["min_relative_strength"])
-            replay += _argv("--plus-max-drop", drop)
-            replay += _argv("--threshold", preset["threshold"], "--workers", args.workers)
+            common = _argv("--run", run_dir, "--manifest", used_manifest, "--root", data)
+            common += _argv("--threshold", preset["threshold"], "--workers", args.workers)
+            common += _argv("--episodes-per-grid", preset["episodes_per_grid"], "--starts", starts)
+            common += [*_argv("--cache-dir", out / "cache"), *ex, *q]
+            # The paper's modes and the bounds decide on the current view (the paper).
+            replay = _argv("replay", *common, "--out", replay_dir)
+            replay += _argv("--mode", "passive,active,random,oracle")
             replay += _argv("--sweep", sweep_text) if sweep_text else []
-            replay += _argv("--episodes-per-grid", preset["episodes_per_grid"], "--starts", starts)
-            replay += _argv("--cache-dir", out / "cache")
             if n == 0 and starts == "uniform":
                 replay += _argv("--save-episodes", preset["save_episodes"])
-            replay += [*ex, *q]
             table = replay_dir / "results.parquet"
             run_stage(ctx, name, replay_key, [table], partial(_on_executor, shared, replay))
+            # active-plus, with its stopping rules and fusion as chosen on validation.
+            plus_dir = out / name.replace("replay", "replay-plus", 1)
+            plus_run = _argv("replay", *common, "--out", plus_dir, "--mode", "active-plus")
+            plus_run += _argv("--plus-min-strength", plus["min_relative_strength"])
+            plus_run += _argv("--plus-max-drop", drop, "--fusion", fusion)
+            plus_key = {**replay_key, "sweep": "", "active_plus": plus, "fusion": fusion}
+            plus_table = plus_dir / "results.parquet"
+            run_stage(
+                ctx, plus_dir.name, plus_key, [plus_table], partial(_on_executor, shared, plus_run)
+            )
+            results.append(plus_dir)
             results.append(replay_dir)
             first.setdefault(starts, replay_dir)
     # The first episodes of each grid flown in closed loop: the report's replay fidelity.

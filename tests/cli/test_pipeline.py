@@ -42,7 +42,9 @@ def test_pipeline_outputs(tiny_pipeline: Path):
     html = (report / "report.html").read_text()
     assert "data:image/png;base64," in html and "<table>" in html  # self-contained
     table = pd.read_parquet(tiny_pipeline / "replay" / "results.parquet")
-    assert set(table["mode"]) == {"passive", "active", "active-plus", "random", "oracle"}
+    assert set(table["mode"]) == {"passive", "active", "random", "oracle"}
+    plus = pd.read_parquet(tiny_pipeline / "replay-plus" / "results.parquet")
+    assert set(plus["mode"]) == {"active-plus"} and len(plus) == (table["mode"] == "passive").sum()
     assert set(table["starts"]) == {"uniform"}
     near = pd.read_parquet(tiny_pipeline / "replay-near" / "results.parquet")
     assert set(near["starts"]) == {"near"} and (near["start_share"] >= 0.95).all()
