@@ -67,7 +67,9 @@ def test_pipeline_resumes(tiny_pipeline: Path, capsys):
         main(["pipeline", "--preset", "tiny", "--out", str(tiny_pipeline), "--workers", "1"]) == 0
     )
     err = capsys.readouterr().err
-    assert err.count("done already (skipped)") == 7
+    # simulate, train, eval, then per start distribution (uniform, near) tune, replay and
+    # replay-plus, then closed-loop, report, view.
+    assert err.count("done already (skipped)") == 12
     # Lose the replay's outputs (as if it was killed): only replay and what follows rerun.
     shutil.rmtree(tiny_pipeline / "replay")
     (tiny_pipeline / ".stages" / "report.json").unlink()
@@ -77,6 +79,7 @@ def test_pipeline_resumes(tiny_pipeline: Path, capsys):
     err = capsys.readouterr().err
     assert "simulate: done already" in err and "train: done already" in err
     assert "replay: running" in err and "report: running" in err
+    assert "replay-near: done already" in err and "replay-plus: done already" in err
 
 
 def test_replay_closed_loop_cli(tiny_pipeline: Path, tmp_path: Path, capsys):
