@@ -539,7 +539,7 @@ def build_report(
     active_all = active_main[active_main["starts"] == sweep_starts]
     if active_all["threshold"].nunique() > 1:
         tables = {float(str(k)): g for k, g in active_all.groupby("threshold")}
-        sweep = threshold_sweep(tables, class_names, n_boot=max(100, n_boot // 4))
+        sweep = threshold_sweep(tables, class_names, n_boot=n_boot)  # the main table's draws
         passive = summaries[sweep_starts].get("passive")
         figures["sweep"] = plot_sweep(
             sweep, folder / "sweep.png", None if passive is None else passive.accuracy

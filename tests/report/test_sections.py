@@ -246,3 +246,24 @@ def test_a_folder_of_an_earlier_release_still_reports(make_results, tmp_path: Pa
     assert prov["created"] is None and prov["command"] is None
     assert "## Accuracy by start ring" not in md and "## Per-move analysis" not in md
     assert "training seeds not recorded" in md
+
+
+def test_sweep_row_at_the_main_threshold_is_the_main_tables(make_results, tmp_path: Path):
+    """One bootstrap: the sweep's row at the main threshold resamples the same grids with
+    the same draws as the accuracy table, so both print the same interval."""
+    from avlogs.replay.results import save_results
+
+    folder = make_results(modes=("passive", "active"), flights=6, episodes=8, seed=3)
+    table, config = load_results(folder)
+    other = table[table["mode"] == "active"].assign(threshold=0.5)
+    config["sweep"] = [0.5]
+    save_results(folder, pd.concat([table, other], ignore_index=True), config)
+    summary, _ = build([folder], tmp_path / "rep")
+    main = {r["mode"]: r for r in summary["accuracy"]}["active"]
+    row = next(r for r in summary["sweep"] if r["threshold"] == main_threshold(summary))
+    assert (row["ci_low"], row["ci_high"]) == (main["ci_low"], main["ci_high"])
+    assert main["ci_low"] < main["ci_high"]  # a real interval, not a degenerate one
+
+
+def main_threshold(summary: dict[str, Any]) -> float:
+    return float(summary["threshold"])
