@@ -331,7 +331,7 @@ def _run_stages(args: argparse.Namespace, shared: Executor) -> tuple[Path, Path,
     report_key = {**flown_key, "results": [str(r) for r in results], "arms": str(arms)}
     run_stage(ctx, "report", report_key, [page], lambda: run_verb_in_process(report))
     rrd = report_dir / "episodes.rrd"
-    episodes = sorted((first["uniform"] / "episodes").glob("*-active-*.mcap"))
+    episodes = sorted((first["uniform"] / "episodes").glob("*-active-[0-9]*.mcap"))
     if not args.no_view and episodes:
         view = ["view", *map(str, episodes), "--out", str(rrd), *q]
         run_stage(ctx, "view", flown_key, [rrd], lambda: run_verb_in_process(view))

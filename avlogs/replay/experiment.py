@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import hashlib
 import os
+import shutil
 from collections.abc import Callable, Sequence
 from dataclasses import asdict, dataclass, field, replace
 from datetime import UTC, datetime
@@ -285,6 +286,8 @@ def run_experiment(
     step_table = pd.DataFrame(steps, columns=list(STEP_COLUMNS)) if replayed else None
     save_results(folder, results, config, step_table)
     saved: list[Path] = []
+    # Episodes of an earlier run into this folder would be read as this run's.
+    shutil.rmtree(folder / "episodes", ignore_errors=True)
     if experiment.save_episodes > 0:
         saved = _save_episodes(
             folder / "episodes",

@@ -546,7 +546,7 @@ def build_report(
         )
     if any(m != "passive" for m in summaries[primary]):
         figures["moves"] = plot_moves(at_primary, folder / "moves.png", order_modes)
-    episodes = sorted(p for d in dirs for p in (d / "episodes").glob("*-active-*.mcap"))
+    episodes = sorted(p for d in dirs for p in (d / "episodes").glob("*-active-[0-9]*.mcap"))
     if episodes:
         longest = max(episodes, key=lambda p: p.stat().st_size)
         try:

@@ -179,3 +179,16 @@ def test_walkthrough_notebook_runs_headless(tiny_pipeline: Path, tmp_path: Path,
     )
     assert str(tiny_pipeline) not in text and "moves, ended by" in text
     assert " 0 moves" not in text  # the episode shown moves
+
+
+def test_replay_into_the_same_folder_keeps_only_its_episodes(tiny_pipeline: Path, tmp_path: Path):
+    run, out = str(tiny_pipeline / "run"), tmp_path / "again"
+    argv = ["replay", "--run", run, "--out", str(out), "--quiet", "--episodes-per-grid", "3"]
+    assert main([*argv, "--mode", "passive,active", "--save-episodes", "1"]) == 0
+    assert {p.name.split("-grid0-")[1] for p in (out / "episodes").glob("*.mcap")} == {
+        "passive-0000.mcap",
+        "active-0000.mcap",
+    }
+    assert main([*argv, "--mode", "passive", "--save-episodes", "1"]) == 0
+    names = {p.name.split("-grid0-")[1] for p in (out / "episodes").glob("*.mcap")}
+    assert names == {"passive-0000.mcap"}  # the first run's active episode is gone
