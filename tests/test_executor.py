@@ -262,4 +262,6 @@ def test_pipeline_hands_the_executor_to_its_task_stages(
             assert call[call.index("--executor") + 1] == "ray"
             assert call[call.index("--workers") + 1] == "3"
             assert "--ray-address" not in call  # none given: each stage the local Ray
-    assert starts == [0, 3, 4]  # before simulate, replay and closed loop
+    # Before simulate, then before each replay (uniform and near, the paper's modes and
+    # active-plus) and closed loop.
+    assert starts == [0, 3, 4, 5, 6, 7]

@@ -18,7 +18,7 @@ def test_embedded_manifest_is_the_packaged_demo_dataset():
     path = embedded_manifest()
     assert path == PACKAGE / "data" / "manifest.yaml" and path.is_file()
     manifest = load_manifest(path)
-    assert manifest.name == "demo" and len(manifest.entries) == 265
+    assert manifest.name == "demo" and len(manifest.entries) == 480
 
 
 def test_no_data_root_inside_the_package(tmp_path: Path):
@@ -39,7 +39,7 @@ def test_cli_verify_embedded_needs_a_root(tmp_path: Path, capsys: pytest.Capture
     err = capsys.readouterr().err
     assert err.startswith("error: The data root ") and "--root DIR" in err
     assert main(["data", "verify", "--root", str(tmp_path)]) == 1
-    assert "265 flights" in capsys.readouterr().out
+    assert "480 flights" in capsys.readouterr().out
 
 
 def test_embedded_manifest_uses_label_and_round_trips_byte_identically(tmp_path: Path):
@@ -47,5 +47,5 @@ def test_embedded_manifest_uses_label_and_round_trips_byte_identically(tmp_path:
     manifest writes the committed file exactly (the demo's sha256s are part of it)."""
     path = embedded_manifest()
     text = path.read_text()
-    assert text.count("\n  label: ") == 265 and "object" not in text
+    assert text.count("\n  label: ") == 480 and "object" not in text
     assert save_manifest(load_manifest(path), tmp_path / "m.yaml").read_text() == text
