@@ -37,11 +37,13 @@ from avlogs.cli.stages import (
     DEMO_MANIFEST,
     PIPELINE_PRESETS,
     Stages,
+    marker_matches,
     run_stage,
     run_verb_in_process,
-    stale_marker,
+    stage_key,
 )
 from avlogs.errors import ConfigError
+from avlogs.io.atomic import write_atomic
 
 if TYPE_CHECKING:
     from avlogs.executor import Executor
@@ -211,6 +213,11 @@ def _on_executor(shared: Executor, argv: list[str]) -> None:
 
 def _run_stages(args: argparse.Namespace, shared: Executor) -> tuple[Path, Path, Path]:
     preset = PIPELINE_PRESETS[args.preset]
+    if args.ablation and not preset.get("ablation_flights"):
+        raise ConfigError(
+            f"--ablation needs a preset whose training flights come in two kinds (demo);"
+            f" {args.preset!r} has one. Drop --ablation or use --preset demo."
+        )
     out = Path(args.out or f"runs/{args.preset}")
     ctx = Stages(out, args.quiet)
     q = ["--quiet"] if args.quiet else []
@@ -236,14 +243,22 @@ def _run_stages(args: argparse.Namespace, shared: Executor) -> tuple[Path, Path,
     results: list[Path] = []
     first: dict[str, Path] = {}
     arms = [(sd, str(preset.get("variant", "default")), None) for sd in args.seeds]
-    if args.ablation and preset.get("ablation_flights"):
+    if args.ablation:
         arms.append((args.seeds[0], "centred", preset["ablation_flights"]))
     for n, (sd, variant, pattern) in enumerate(arms):
         tag = "" if n == 0 else (f"-seed{sd}" if pattern is None else f"-{variant}")
         run_dir = out / f"run{tag}"
         train_key = {**sim_key, "preset": args.preset, "train_seed": sd, "variant": variant}
-        if stale_marker(ctx, f"train{tag}", train_key) and run_dir.exists():
-            shutil.rmtree(run_dir)  # trained on other inputs: not a run to resume
+        # A run folder is resumed only when it was started on these inputs (its stamp,
+        # written before training); one trained or begun on others starts afresh.
+        stamp = run_dir / ".pipeline-train-key"
+        key = stage_key(train_key)
+        if not marker_matches(ctx, f"train{tag}", train_key) and run_dir.exists():
+            started = stamp.read_text() if stamp.is_file() else None
+            if started != key:
+                shutil.rmtree(run_dir)
+        if not run_dir.exists():
+            write_atomic(stamp, key)
         resume = ["--resume"] if (run_dir / "config.json").exists() else []
         train = _argv("train", "--manifest", used_manifest, "--root", data, "--out", run_dir)
         train += _argv("--preset", args.preset, "--threads", args.threads, "--seed", sd)

@@ -24,10 +24,10 @@ __all__ = [
     "DEMO_MANIFEST",
     "PIPELINE_PRESETS",
     "Stages",
+    "marker_matches",
     "run_stage",
     "run_verb_in_process",
     "stage_key",
-    "stale_marker",
 ]
 
 #: Pipeline presets: the dataset, training and replay settings of each.
@@ -108,12 +108,11 @@ def run_stage(
     ctx.log(f"{name}: done in {time.time() - t0:.0f} s")
 
 
-def stale_marker(ctx: Stages, name: str, key: dict[str, Any]) -> bool:
-    """Whether stage ``name`` finished before on inputs other than ``key`` (so its outputs,
-    e.g. a trained run, must not be resumed)."""
+def marker_matches(ctx: Stages, name: str, key: dict[str, Any]) -> bool:
+    """Whether stage ``name`` last finished on exactly the inputs ``key``."""
     marker = ctx.out / ".stages" / f"{name}.json"
     try:
-        return bool(json.loads(marker.read_text()).get("key") != stage_key(key))
+        return bool(json.loads(marker.read_text()).get("key") == stage_key(key))
     except (OSError, ValueError):
         return False
 

@@ -16,10 +16,11 @@ and ``seed`` use the same draws: the main accuracy table, the threshold sweep an
 ``offline.json`` agree exactly where they measure the same thing, and a paired
 difference of two modes uses one set of draws for both.
 
-An interval needs at least two clusters in all: with one, there is no cluster-to-cluster
-variation to resample, so the interval is undefined, ``(nan, nan)`` (``null`` in the
-JSON that :func:`avlogs.io.jsonutil.dumps_strict` writes). A stratum (class) with a
-single cluster is fine: every draw takes that cluster once.
+An interval needs a stratum (class) with at least two clusters: with one cluster in all,
+or one per class, every draw is the data itself, there is no cluster-to-cluster
+variation to resample, and the interval is undefined, ``(nan, nan)`` (``null`` in the
+JSON that :func:`avlogs.io.jsonutil.dumps_strict` writes). Beside a stratum with several
+clusters, a stratum with a single cluster is fine: every draw takes that cluster once.
 """
 
 from __future__ import annotations
@@ -263,10 +264,10 @@ def ratio_interval(
     """Percentile interval of ``sum(num) / sum(den)`` over the draws in ``weights``.
 
     Returns:
-        ``(low, high)``; ``(nan, nan)`` with fewer than 2 clusters.
+        ``(low, high)``; ``(nan, nan)`` when no stratum has 2 clusters.
     """
     draws = ratio_draws(weights, numerator, denominator)
-    return percentile_interval(draws, level=level, n_clusters=np.shape(weights)[1])
+    return percentile_interval(draws, level=level, n_clusters=_resampled(weights))
 
 
 def difference_interval(
@@ -285,10 +286,19 @@ def difference_interval(
         level: Coverage.
 
     Returns:
-        ``(low, high)``; ``(nan, nan)`` with fewer than 2 clusters.
+        ``(low, high)``; ``(nan, nan)`` when no stratum has 2 clusters.
     """
     draws = ratio_draws(weights, *a) - ratio_draws(weights, *b)
-    return percentile_interval(draws, level=level, n_clusters=np.shape(weights)[1])
+    return percentile_interval(draws, level=level, n_clusters=_resampled(weights))
+
+
+def _resampled(weights: NDArray[np.int64]) -> int:
+    """The clusters the draws really resample: 0 when every draw is the same (one cluster
+    in all, or one per stratum), so the interval is undefined; else all of them."""
+    w = np.asarray(weights)
+    if w.ndim != 2 or w.shape[0] == 0 or not (w != w[:1]).any():
+        return 0
+    return int(w.shape[1])
 
 
 def bootstrap_ratio(
@@ -316,7 +326,7 @@ def bootstrap_ratio(
         level: Coverage.
 
     Returns:
-        ``(low, high)``; ``(nan, nan)`` with fewer than 2 clusters.
+        ``(low, high)``; ``(nan, nan)`` when no stratum has 2 clusters.
 
     Raises:
         EvalError: No rows, values of another length, or bad bootstrap arguments.

@@ -219,7 +219,7 @@ def fly_grid(
         start_cells,
         start_facts,
     )
-    from avlogs.replay.starts import object_shares
+    from avlogs.replay.starts import object_views
 
     if spec is None:
         raise ReplayError(
@@ -231,9 +231,9 @@ def fly_grid(
     views = RenderedViews(plane, spec, perceiver)
     centre = (camera.cx_px, camera.cy_px)
     seq = episode_seed(config.seed, index.flight_id)
-    shares = object_shares(flight, index)
+    truth = object_views(flight, index)
     focal = (camera.fx_px, camera.fy_px)
-    starts = start_cells(index, config, focal, np.random.default_rng(seq), shares)
+    starts = start_cells(index, config, focal, np.random.default_rng(seq), truth)
     cell_px = (index.grid.cell_shift_px(focal[0]), index.grid.cell_shift_px(focal[1]))
     controller = make_controller(config)
     rows: list[dict[str, Any]] = []
@@ -270,7 +270,7 @@ def fly_grid(
                     perceiver.class_names,
                     true_idx,
                 )
-                | start_facts(start, cell_px, shares)
+                | start_facts(start, cell_px, truth)
             )
     finally:
         views.close()

@@ -77,6 +77,8 @@ def save_results(
     if steps is not None:
         with atomic_path(folder / STEPS_FILE) as tmp:
             steps.to_parquet(tmp, index=False)
+    else:  # an earlier run's steps (e.g. a replay before this closed loop) are not these
+        (folder / STEPS_FILE).unlink(missing_ok=True)
     with atomic_path(folder / RESULTS_FILE) as tmp:
         table.to_parquet(tmp, index=False)
     text = dumps_strict(config, indent=1, sort_keys=True, default=str)

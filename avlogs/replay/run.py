@@ -36,7 +36,13 @@ from avlogs.replay.engine import Episode, EpisodeConfig, run_episode
 from avlogs.replay.index import Cell, ViewIndex, load_or_build_view_index
 from avlogs.replay.modes import MODES, Mode
 from avlogs.replay.plugins import check_spec, load_controller
-from avlogs.replay.starts import candidate_cells, object_shares, parse_starts, ring_label
+from avlogs.replay.starts import (
+    ObjectViews,
+    candidate_cells,
+    object_views,
+    parse_starts,
+    ring_label,
+)
 from avlogs.replay.views import (
     CachedViews,
     LiveViews,
@@ -198,13 +204,13 @@ def start_cells(
     config: ReplayConfig,
     focal_px: tuple[float, float] | float,
     rng: np.random.Generator,
-    shares: dict[Cell, float] | None = None,
+    truth: ObjectViews | None = None,
 ) -> list[Cell]:
     """Draw ``episodes_per_grid`` start cells from ``config.starts`` (with replacement
     when there are fewer candidates).
 
     Args:
-        shares: The grid's :func:`~avlogs.replay.starts.object_shares` (``near`` needs them).
+        truth: The grid's :func:`~avlogs.replay.starts.object_views` (``near`` needs it).
 
     Raises:
         ReplayError: No recorded cell fits the start distribution (or ``near`` on a grid
@@ -216,7 +222,7 @@ def start_cells(
     pool = [
         c for c in index.cells if lim is None or (abs(c[0]) * px <= lim and abs(c[1]) * py <= lim)
     ]
-    cand = candidate_cells(index, parse_starts(config.starts), (px, py), shares, pool)
+    cand = candidate_cells(index, parse_starts(config.starts), (px, py), truth, pool)
     if not cand:
         within = f" within {lim} px of the centre" if lim is not None else ""
         raise ReplayError(
@@ -230,7 +236,7 @@ def start_cells(
 
 
 def start_facts(
-    start: Cell, cell_px: tuple[float, float], shares: dict[Cell, float] | None
+    start: Cell, cell_px: tuple[float, float], truth: ObjectViews | None
 ) -> dict[str, Any]:
     """The results-table columns that say where an episode started."""
     x, y = start[0] * cell_px[0], start[1] * cell_px[1]
@@ -238,7 +244,7 @@ def start_facts(
         "start_x_px": x,
         "start_y_px": y,
         "start_ring": ring_label(x, y),
-        "start_share": math.nan if shares is None else float(shares.get(start, 0.0)),
+        "start_share": math.nan if truth is None else float(truth.share.get(start, 0.0)),
     }
 
 
@@ -353,9 +359,9 @@ def replay_grid(
             c: float(views.view(ts[0]).probabilities[true_idx]) for c, ts in index.views.items()
         }
     seq = episode_seed(config.seed, index.flight_id)
-    shares = object_shares(flight, index)
+    truth = object_views(flight, index)
     rng = np.random.default_rng(seq)
-    starts = start_cells(index, config, (camera.fx_px, camera.fy_px), rng, shares)
+    starts = start_cells(index, config, (camera.fx_px, camera.fy_px), rng, truth)
     controller = make_controller(config, true_prob)
     rows: list[dict[str, Any]] = []
     episodes: list[Episode] = []
@@ -374,7 +380,7 @@ def replay_grid(
         end = ep.steps[-1].cell
         end_px = (end[0] * px[0], end[1] * px[1])
         row = episode_row(index, config, i, start, end, end_px, ep, perceiver.class_names, true_idx)
-        rows.append(row | start_facts(start, px, shares))
+        rows.append(row | start_facts(start, px, truth))
     return GridReplay(index.flight_id, tuple(rows), tuple(episodes))
 
 

@@ -129,6 +129,7 @@ ABLATION_COLUMNS: Final = (
     "variant",
     "mode",
     "starts",
+    "seeds",
     "accuracy",
     "ci_low",
     "ci_high",
@@ -446,10 +447,12 @@ def build_report(
             raise ReportError(f"The offline evaluation in {run} is damaged ({err}).") from err
         if found is not None:
             offline_tables[str(run)] = found
-    runs_of = results.groupby("variant")["run"].agg(lambda r: sorted(set(r))).to_dict()
-
-    def offline_of(variant: str) -> dict[str, Any] | None:
-        tables = [offline_tables[r] for r in runs_of.get(variant, []) if r in offline_tables]
+    def offline_of(variant: str, seeds: set[int] | None = None) -> dict[str, Any] | None:
+        sel = results[results["variant"] == variant]
+        if seeds is not None:
+            sel = sel[sel["train_seed"].isin(seeds)]
+        runs = sorted(set(sel["run"]))
+        tables = [offline_tables[r] for r in runs if r in offline_tables]
         return _offline_stats(tables, class_names, n_boot) if tables else None
 
     offline = offline_of(main_variant)
@@ -607,7 +610,9 @@ def _fidelity(results: pd.DataFrame, flown: pd.DataFrame, n_boot: int) -> Any:
     keys = [k for k in ("starts", "train_seed", "variant") if k in flown.columns]
     like = flown[keys].drop_duplicates()
     replay = results.merge(like, on=keys) if keys else results
-    return replay_fidelity(replay if len(replay) else results, flown, n_boot=n_boot)
+    if replay.empty:  # no replay made like the closed loop: nothing to pair it with
+        return None
+    return replay_fidelity(replay, flown, n_boot=n_boot)
 
 
 def _seed_spread(
@@ -684,20 +689,26 @@ def _ablation(
     class_names: list[str],
     n_boot: int,
 ) -> list[dict[str, Any]] | None:
-    """Offline, passive and active per training-data variant (None with one variant)."""
+    """Offline, passive and active per training-data variant (None with one variant), on
+    the training seeds every variant has, so a variant's number is not another seed's."""
     if len(variants) < 2:
         return None
     rows: list[dict[str, Any]] = []
     ordered = [_main_variant(variants)] + [v for v in variants if v != _main_variant(variants)]
+    seed_sets = [set(at_main.loc[at_main["variant"] == v, "train_seed"]) for v in ordered]
+    shared = set.intersection(*seed_sets) or None  # none shared: each variant's own seeds
+    seeds = sorted(shared) if shared else None
     for variant in ordered:
-        off = offline_of(variant)
+        off = offline_of(variant, shared)
         if off is not None:
             rows.append(
-                {"variant": variant, "mode": "offline", "starts": "frames"}
+                {"variant": variant, "mode": "offline", "starts": "frames", "seeds": seeds}
                 | {"accuracy": off["accuracy"], "ci_low": off["ci"][0], "ci_high": off["ci"][1]}
                 | {"samples": off["n"], "flights": off["flights"]}
             )
         here = at_main[at_main["variant"] == variant]
+        if shared:
+            here = here[here["train_seed"].isin(shared)]
         for mode in ("passive", "active"):
             for starts in order_starts(here["starts"]):
                 t = here[(here["mode"] == mode) & (here["starts"] == starts)]
@@ -705,7 +716,7 @@ def _ablation(
                     continue
                 s = summarise(t, class_names, n_boot=n_boot)
                 rows.append(
-                    {"variant": variant, "mode": mode, "starts": starts}
+                    {"variant": variant, "mode": mode, "starts": starts, "seeds": seeds}
                     | {"accuracy": s.accuracy, "ci_low": s.accuracy_ci[0]}
                     | {"ci_high": s.accuracy_ci[1], "samples": s.episodes, "flights": s.flights}
                 )

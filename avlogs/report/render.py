@@ -309,14 +309,17 @@ def _ablation(records: list[dict[str, Any]] | None) -> Table | None:
     variants = _unique(r["variant"] for r in records)
     columns = _unique((r["mode"], r["starts"]) for r in records)
     cell = {(r["variant"], r["mode"], r["starts"]): r for r in records}
+    seeds = {r["variant"]: r.get("seeds") for r in records}
     return Table(
         (
             "variant",
+            "training seeds",
             *(m if st == "frames" else f"{m}, {st} starts" for m, st in columns),
         ),
         tuple(
             (
                 v or "(unnamed)",
+                ", ".join(str(x) for x in (seeds.get(v) or ())) or "all",
                 *(
                     "–"
                     if (r := cell.get((v, m, st))) is None

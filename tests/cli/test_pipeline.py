@@ -192,3 +192,17 @@ def test_replay_into_the_same_folder_keeps_only_its_episodes(tiny_pipeline: Path
     assert main([*argv, "--mode", "passive", "--save-episodes", "1"]) == 0
     names = {p.name.split("-grid0-")[1] for p in (out / "episodes").glob("*.mcap")}
     assert names == {"passive-0000.mcap"}  # the first run's active episode is gone
+
+
+def test_an_interrupted_run_on_other_inputs_is_not_resumed(tiny_pipeline: Path, tmp_path: Path):
+    """A run folder begun on other inputs (here: training seed 0, its stage marker lost as
+    if killed) is trained afresh for seed 5, not resumed."""
+    out = tmp_path / "pipe"
+    shutil.copytree(tiny_pipeline, out)
+    (out / ".stages" / "train.json").unlink()
+    argv = ["pipeline", "--preset", "tiny", "--out", str(out), "--workers", "1", "--quiet"]
+    assert main([*argv, "--seeds", "5", "--no-view"]) == 0
+    config = json.loads((out / "run" / "config.json").read_text())
+    assert config["train"]["seed"] == 5
+    replayed = json.loads((out / "replay" / "config.json").read_text())
+    assert replayed["train_seed"] == 5

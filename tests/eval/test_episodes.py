@@ -100,7 +100,9 @@ def test_summary_properties(seed, flights):
     assert s.episodes == len(t) and s.flights == flights
     assert s.accuracy == pytest.approx(t["correct"].mean())
     assert 0 <= s.decided_share <= 1 and 0 <= s.fidelity <= 1
-    if flights == 1:  # one grid says nothing about grid-to-grid variation: undefined
+    # One grid per class says nothing about grid-to-grid variation: undefined.
+    strata = t.groupby("flight")["label"].agg(lambda v: sorted(v.mode())[0])
+    if strata.value_counts().max() < 2:
         assert np.isnan(s.accuracy_ci).all()
     else:
         assert s.accuracy_ci[0] <= s.accuracy_ci[1]

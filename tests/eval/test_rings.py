@@ -76,9 +76,10 @@ def test_ring_numbers_by_hand():
     # The interval is the stratified grid bootstrap of the group's episodes.
     g = t[t["start_ring"] == "0-60"]
     ci = bootstrap_ratio(g["flight"], g["label"], g["correct"], n_boot=300, seed=4)
-    assert (out.loc["0-60", "ci_low"], out.loc["0-60", "ci_high"]) == ci
-    # Flights a and b are the only ones of their classes: every draw takes both.
-    assert ci == pytest.approx((1 / 3, 1 / 3))
+    np.testing.assert_equal((out.loc["0-60", "ci_low"], out.loc["0-60", "ci_high"]), ci)
+    # Flights a and b are the only ones of their classes: every draw takes both, so
+    # nothing is resampled and the interval is undefined (null), not zero-width.
+    assert np.isnan(ci).all()
     assert math.isnan(out.loc["240+", "ci_low"]) and math.isnan(out.loc["240+", "ci_high"])
 
 

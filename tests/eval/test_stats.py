@@ -201,7 +201,7 @@ def test_interval_properties(seed: int, flights: int, classes: int):
     num = rng.binomial(den.astype(int), 0.6).astype(float)
     w = bootstrap_weights(ids, strata, n_boot=200, seed=seed)
     low, high = ratio_interval(w, num, den)
-    if flights < 2:
+    if flights <= classes:  # one flight per class at most: nothing is resampled
         assert math.isnan(low) and math.isnan(high)
     else:
         # A pooled ratio of any resample lies between the flights' own ratios.
@@ -229,3 +229,18 @@ def test_interval_properties(seed: int, flights: int, classes: int):
 def test_errors(call, message):
     with pytest.raises(EvalError, match=message):
         call()
+
+
+def test_one_cluster_per_stratum_gives_no_interval():
+    """One flight per class: every stratified draw is the data itself, so there is no
+    variation to resample and the interval is undefined, not zero-width."""
+    from avlogs.eval.stats import bootstrap_ratio
+
+    clusters = ["a"] * 10 + ["b"] * 10
+    strata = ["x"] * 10 + ["y"] * 10
+    values = np.r_[np.ones(6), np.zeros(4), np.ones(6), np.zeros(4)]
+    low, high = bootstrap_ratio(clusters, strata, values, n_boot=200)
+    assert np.isnan(low) and np.isnan(high)
+    # With a second flight in one class the draws vary again.
+    low, high = bootstrap_ratio([*clusters, "c", "c"], [*strata, "x", "x"], [*values, 0, 0])
+    assert low < high

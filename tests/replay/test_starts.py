@@ -1,7 +1,8 @@
 """Start distributions, written from the rules in ``avlogs/replay/starts.py``'s docstring:
-uniform = every recorded cell; near = the object's ground-truth mask covers >= 95% of its
-area at the centre cell; ring:R1-R2 = R1 <= max(|x|, |y|) <= R2 image px; start rings by
-the same Chebyshev distance with edges 60/120/180/240 px (an edge counts inward).
+uniform = every recorded cell; near = the object's ground-truth mask reaches no pixel
+within 2 px of the frame's edge and keeps >= 50% of its area at the centre cell;
+ring:R1-R2 = R1 < max(|x|, |y|) <= R2 image px (0 <= when R1 = 0); start rings by the
+same Chebyshev distance with edges 60/120/180/240 px (an edge counts inward).
 
 The mask areas are recomputed here from the raw MCAP with the ``mcap`` reader and its
 ROS 2 decoder, sharing no code with the engine.
@@ -48,22 +49,36 @@ def masked_grid(tmp_path_factory: pytest.TempPathFactory) -> Path:
     return path
 
 
-def _mask_areas_by_log_time(path: Path) -> dict[int, int]:
-    areas = {}
+def _masks_by_log_time(path: Path) -> dict[int, np.ndarray]:
+    masks = {}
     with path.open("rb") as f:
         reader = make_reader(f, decoder_factories=[DecoderFactory()])
         for _schema, channel, message, msg in reader.iter_decoded_messages():
             if channel.topic == "/camera/gt_mask/compressed":
                 img = cv2.imdecode(np.frombuffer(bytes(msg.data), np.uint8), cv2.IMREAD_GRAYSCALE)
-                areas[message.log_time] = int((img > 127).sum())
-    return areas
+                masks[message.log_time] = img > 127
+    return masks
 
 
 def _expected_shares(path: Path) -> dict[tuple[int, int], float]:
     index = load_or_build_view_index(open_flight(path))
-    areas = _mask_areas_by_log_time(path)
-    centre = areas[index.views[(0, 0)][0]]
-    return {c: areas[ts[0]] / centre for c, ts in index.views.items()}
+    masks = _masks_by_log_time(path)
+    centre = masks[index.views[(0, 0)][0]].sum()
+    return {c: masks[ts[0]].sum() / centre for c, ts in index.views.items()}
+
+
+def _expected_near(path: Path) -> set[tuple[int, int]]:
+    index = load_or_build_view_index(open_flight(path))
+    masks = _masks_by_log_time(path)
+    shares = _expected_shares(path)
+    near = set()
+    for c, ts in index.views.items():
+        m = masks[ts[0]]
+        inner = np.zeros_like(m)
+        inner[2:-2, 2:-2] = True
+        if not (m & ~inner).any() and shares[c] >= 0.5:
+            near.add(c)
+    return near
 
 
 def _cell_px(path: Path) -> tuple[float, float]:
@@ -76,25 +91,23 @@ def _cell_px(path: Path) -> tuple[float, float]:
 def _starts(path: Path, starts: str, n: int = 400) -> list[tuple[int, int]]:
     flight = open_flight(path)
     index = load_or_build_view_index(flight)
-    from avlogs.replay.starts import object_shares
+    from avlogs.replay.starts import object_views
 
     cfg = ReplayConfig(episodes_per_grid=n, starts=starts)
     cam = flight.meta.camera if flight.meta else None
     assert cam is not None
     rng = np.random.default_rng([0, zlib.crc32(index.flight_id.encode())])
-    return start_cells(index, cfg, (cam.fx_px, cam.fy_px), rng, object_shares(flight, index))
+    return start_cells(index, cfg, (cam.fx_px, cam.fy_px), rng, object_views(flight, index))
 
 
 def test_the_grid_has_both_kinds_of_cells(masked_grid):
-    shares = _expected_shares(masked_grid)
-    inside = [c for c, s in shares.items() if s >= 0.95]
-    outside = [c for c, s in shares.items() if s < 0.95]
-    assert (0, 0) in inside and outside, shares  # the test below is not vacuous
+    near = _expected_near(masked_grid)
+    everything = set(_expected_shares(masked_grid))
+    assert (0, 0) in near and everything - near, near  # the test below is not vacuous
 
 
 def test_near_starts_only_where_the_whole_object_is_in_frame(masked_grid):
-    shares = _expected_shares(masked_grid)
-    near = {c for c, s in shares.items() if s >= 0.95}
+    near = _expected_near(masked_grid)
     drawn = _starts(masked_grid, "near")
     assert set(drawn) <= near
     assert set(drawn) == near  # 400 draws over a handful of cells reach each of them
@@ -109,11 +122,15 @@ def test_uniform_starts_are_every_recorded_cell_as_before(masked_grid):
     assert drawn == [index.cells[int(i)] for i in picks]
 
 
-@pytest.mark.parametrize(("lo", "hi"), [(0, 40), (40, 120), (80, 160), (0, 1000)])
+@pytest.mark.parametrize(("lo", "hi"), [(0, 40), (40, 120), (80, 160), (0, 1000), (0, 0)])
 def test_ring_starts_lie_in_the_ring(masked_grid, lo, hi):
     px, py = _cell_px(masked_grid)
     shares = _expected_shares(masked_grid)
-    expected = {c for c in shares if lo - 0.5 <= max(abs(c[0] * px), abs(c[1] * py)) <= hi + 0.5}
+    def inside(c: tuple[int, int]) -> bool:
+        d = max(abs(c[0] * px), abs(c[1] * py))
+        return (lo == 0 or d > lo + 0.5) and d <= hi + 0.5
+
+    expected = {c for c in shares if inside(c)}
     drawn = _starts(masked_grid, f"ring:{lo}-{hi}")
     assert set(drawn) == expected
 
@@ -177,3 +194,12 @@ def test_ring_bounds_in_order():
         parse_starts("ring:50-5")
     assert str(parse_starts("ring:0-120.5")) == "ring:0-120.5"
     assert str(parse_starts("near")) == "near"
+
+
+def test_a_ring_and_the_start_rings_agree_on_edges(masked_grid):
+    """ring:40-80 on 40-px cells: an offset of 40 px is in the ring inside it (as its
+    start ring says), 80 px in this one."""
+    px, _py = _cell_px(masked_grid)
+    drawn = _starts(masked_grid, "ring:40-80")
+    assert {max(abs(c[0]), abs(c[1])) for c in drawn} == {2}  # px = 40: cells 2 apart
+    assert px == pytest.approx(40.0)

@@ -55,8 +55,8 @@ def test_orders():
 
 def test_headline_has_near_and_uniform_side_by_side(make_results, tmp_path: Path):
     run = write_run(tmp_path / "run", ("pen", "mug"))
-    near = make_results(starts="near", seed=1, run=run, p_correct=0.9)
-    uniform = make_results(starts="uniform", seed=2, run=run, p_correct=0.3)
+    near = make_results(starts="near", seed=1, run=run, p_correct=0.9, flights=4)
+    uniform = make_results(starts="uniform", seed=2, run=run, p_correct=0.3, flights=4)
     summary, md = build([uniform, near], tmp_path / "rep")
     assert summary["main_starts"] == "near"  # the paper's protocol comes first
     assert [r["starts"] for r in summary["headline"]] == ["near"] * 3 + ["uniform"] * 3
@@ -68,7 +68,7 @@ def test_headline_has_near_and_uniform_side_by_side(make_results, tmp_path: Path
             t = table[table["mode"] == mode]
             assert row["accuracy"] == pytest.approx(t["correct"].mean())
             assert row["ci_low"] <= row["accuracy"] <= row["ci_high"]
-            assert (row["samples"], row["flights"], row["seeds"]) == (len(t), 2, 1)
+            assert (row["samples"], row["flights"], row["seeds"]) == (len(t), 4, 1)
             assert row["seed_sd"] is None  # one seed: no spread (NaN, null in JSON)
         (off,) = rows_of(summary, "headline", starts=starts, mode="offline")
         assert off["accuracy"] == pytest.approx(4 / 6) and off["paper"] == 0.8432
@@ -190,8 +190,8 @@ def test_ablation_table_per_variant(make_results, tmp_path: Path):
     t0, _ = load_results(dirs[0])
     assert head["accuracy"] == pytest.approx(t0.loc[t0["mode"] == "active", "correct"].mean())
     assert (
-        "| variant | offline | passive, near starts | passive, uniform starts | active, near"
-        " starts | active, uniform starts |"
+        "| variant | training seeds | offline | passive, near starts | passive, uniform starts |"
+        " active, near starts | active, uniform starts |"
     ) in md
 
 
@@ -267,3 +267,18 @@ def test_sweep_row_at_the_main_threshold_is_the_main_tables(make_results, tmp_pa
 
 def main_threshold(summary: dict[str, Any]) -> float:
     return float(summary["threshold"])
+
+
+def test_ablation_compares_the_seeds_every_variant_has(make_results, tmp_path: Path):
+    """Three seeds of the default training views against one of the centred: the
+    ablation compares seed 0 with seed 0, not three seeds pooled with one."""
+    run = write_run(tmp_path / "run", ("pen", "mug"))
+    dirs = [make_results(train_seed=s, seed=s, run=run, p_correct=0.2 + 0.3 * s) for s in (0, 1, 2)]
+    dirs.append(make_results(variant="centred", train_seed=0, seed=7, run=run))
+    summary, md = build(dirs, tmp_path / "rep")
+    (row,) = rows_of(summary, "ablation", variant="default", mode="passive", starts="uniform")
+    t0, _ = load_results(dirs[0])
+    assert row["seeds"] == [0]
+    assert row["accuracy"] == pytest.approx(t0.loc[t0["mode"] == "passive", "correct"].mean())
+    (head,) = rows_of(summary, "headline", starts="uniform", mode="passive")
+    assert head["seeds"] == 3  # the headline still pools the default's three seeds
