@@ -447,6 +447,7 @@ def build_report(
             raise ReportError(f"The offline evaluation in {run} is damaged ({err}).") from err
         if found is not None:
             offline_tables[str(run)] = found
+
     def offline_of(variant: str, seeds: set[int] | None = None) -> dict[str, Any] | None:
         sel = results[results["variant"] == variant]
         if seeds is not None:

@@ -126,6 +126,7 @@ def test_uniform_starts_are_every_recorded_cell_as_before(masked_grid):
 def test_ring_starts_lie_in_the_ring(masked_grid, lo, hi):
     px, py = _cell_px(masked_grid)
     shares = _expected_shares(masked_grid)
+
     def inside(c: tuple[int, int]) -> bool:
         d = max(abs(c[0] * px), abs(c[1] * py))
         return (lo == 0 or d > lo + 0.5) and d <= hi + 0.5

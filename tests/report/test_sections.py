@@ -275,7 +275,7 @@ def test_ablation_compares_the_seeds_every_variant_has(make_results, tmp_path: P
     run = write_run(tmp_path / "run", ("pen", "mug"))
     dirs = [make_results(train_seed=s, seed=s, run=run, p_correct=0.2 + 0.3 * s) for s in (0, 1, 2)]
     dirs.append(make_results(variant="centred", train_seed=0, seed=7, run=run))
-    summary, md = build(dirs, tmp_path / "rep")
+    summary, _md = build(dirs, tmp_path / "rep")
     (row,) = rows_of(summary, "ablation", variant="default", mode="passive", starts="uniform")
     t0, _ = load_results(dirs[0])
     assert row["seeds"] == [0]
