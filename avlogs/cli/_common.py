@@ -141,6 +141,18 @@ def seed(text: str) -> int:
     return integer(0, SEED_MAX)(text)
 
 
+def seed_list(text: str) -> tuple[int, ...]:
+    """An argparse type: a comma list of distinct seeds, at least one and at most 20."""
+    items = _items(text)
+    if not items:
+        raise argparse.ArgumentTypeError(f"expected a comma list of seeds, got {text!r}")
+    if len(items) > 20:
+        raise argparse.ArgumentTypeError(f"{text!r} gives {len(items)} seeds; at most 20")
+    values = tuple(seed(v) for v in items)
+    _no_repeats(values, text)
+    return values
+
+
 def number(
     low: float | None = None, high: float | None = None, *, low_open: bool = False
 ) -> Callable[[str], float]:

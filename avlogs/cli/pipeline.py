@@ -32,6 +32,7 @@ from avlogs.cli._common import (
     integer,
     out_dir,
     seed,
+    seed_list,
 )
 from avlogs.cli.stages import (
     DEMO_MANIFEST,
@@ -79,7 +80,7 @@ def add_parser(sub: Any) -> None:
     p.add_argument("--seed", type=seed, default=0, help="dataset seed (preset datasets)")
     p.add_argument(
         "--seeds",
-        type=_seeds,
+        type=seed_list,
         default=(0,),
         metavar="S1,S2,...",
         help="training seeds: one model per seed, each replayed; the report gives the mean"
@@ -102,18 +103,6 @@ def add_parser(sub: Any) -> None:
     p.add_argument("--no-view", action="store_true", help="skip the rerun recording")
     p.add_argument("--quiet", action="store_true", help="no progress lines")
     p.add_argument("--json", action="store_true", help="print where the outputs are as JSON")
-
-
-def _seeds(text: str) -> tuple[int, ...]:
-    """argparse type of ``--seeds``: distinct seeds, comma-separated."""
-    values = []
-    for part in text.split(","):
-        values.append(seed(part.strip()))
-    if len(set(values)) != len(values):
-        raise argparse.ArgumentTypeError(f"{text!r} repeats a seed; give each seed once.")
-    if len(values) > 20:
-        raise argparse.ArgumentTypeError(f"{text!r} gives {len(values)} seeds; at most 20.")
-    return tuple(values)
 
 
 def _tune(
@@ -152,9 +141,7 @@ def _tune(
             " defaults, chosen on nothing.",
         }
     else:
-        start = getattr(shared, "start", None)
-        if callable(start):
-            start()
+        _start(shared)
         perceiver = perceiver_from_run(run_dir)
         by_fusion = []
         for fusion in ("none", "mean", "product"):
@@ -205,10 +192,15 @@ def _stages(args: argparse.Namespace) -> tuple[Path, Path, Path]:
 def _on_executor(shared: Executor, argv: list[str]) -> None:
     """Run a verb whose tasks go to the executor. A Ray one is started (once) here, so
     every such stage's own executor shares it and its warm worker processes."""
+    _start(shared)
+    run_verb_in_process(argv)
+
+
+def _start(shared: Executor) -> None:
+    """Start a Ray executor (once; a local pool has nothing to start)."""
     start = getattr(shared, "start", None)
     if callable(start):
         start()
-    run_verb_in_process(argv)
 
 
 def _run_stages(args: argparse.Namespace, shared: Executor) -> tuple[Path, Path, Path]:

@@ -93,13 +93,10 @@ def run_stage(
     """Run ``work`` unless the stage's marker matches ``key`` and ``outputs`` exist."""
     marker = ctx.out / ".stages" / f"{name}.json"
     k = stage_key(key)
-    if marker.exists() and all(p.exists() for p in outputs):
-        try:
-            if json.loads(marker.read_text()).get("key") == k:
-                ctx.log(f"{name}: done already (skipped)")
-                return
-        except ValueError:
-            pass  # a damaged marker: redo the stage
+    # A damaged marker does not match: the stage is redone.
+    if all(p.exists() for p in outputs) and marker_matches(ctx, name, key):
+        ctx.log(f"{name}: done already (skipped)")
+        return
     ctx.log(f"{name}: running")
     t0 = time.time()
     work()

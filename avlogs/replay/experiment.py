@@ -222,7 +222,7 @@ def run_experiment(
     base = experiment.base
     specs: dict[str, Any] | None = None
     if base.engine == "closed-loop":
-        specs = grid_specs(manifest or load_run_config(run_dir)["data"]["manifest"])
+        specs = grid_specs(manifest or run_config["data"]["manifest"])
     if base.cache and base.engine == "replay":
         prepare_caches(
             paths,

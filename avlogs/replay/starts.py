@@ -45,7 +45,6 @@ __all__ = [
     "ObjectViews",
     "StartSpec",
     "candidate_cells",
-    "object_shares",
     "object_views",
     "parse_starts",
     "ring_label",
@@ -188,12 +187,6 @@ def object_views(flight: Flight, index: ViewIndex) -> ObjectViews | None:
         share[c] = area / ref
         in_frame[c] = not edge and area / ref >= NEAR_SHARE
     return ObjectViews(share, in_frame)
-
-
-def object_shares(flight: Flight, index: ViewIndex) -> dict[Cell, float] | None:
-    """Cell → :attr:`ObjectViews.share` (``None`` without ground truth)."""
-    views = object_views(flight, index)
-    return None if views is None else views.share
 
 
 def candidate_cells(
