@@ -232,7 +232,10 @@ def _drop(text: str) -> float | None:
     """argparse type of ``--plus-max-drop``: a share in [0, 1], or ``off``."""
     if text == "off":
         return None
-    return float(number(0, 1)(text))
+    try:
+        return float(number(0, 1)(text))
+    except argparse.ArgumentTypeError as err:
+        raise argparse.ArgumentTypeError(f"{err}; or off (no such stop)") from None
 
 
 def run(args: argparse.Namespace) -> int:
