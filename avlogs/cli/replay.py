@@ -283,7 +283,8 @@ def run(args: argparse.Namespace) -> int:
     )
     names = "flights manifest root split checkpoint cache_dir threads"
     say = None if args.quiet else lambda text: print(text, file=sys.stderr)
-    kwargs = flags(args, names) | {"progress": say, "command": getattr(args, "command", None)}
+    kwargs: dict[str, Any] = flags(args, names)
+    kwargs |= {"progress": say, "command": getattr(args, "command", None)}
     with contextlib.closing(executor_from(args, initializer=single_thread)) as executor:
         result = run_experiment(args.run, experiment, args.out, workers=executor, **kwargs)
     if result.episodes:

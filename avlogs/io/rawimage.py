@@ -89,9 +89,14 @@ def raw_to_image(msg: Any, where: str = "a sensor_msgs/Image") -> npt.NDArray[np
     if channels == 1:
         grey = pixels.reshape(h, w)
         if enc.startswith("bayer_"):
-            return np.asarray(cv2.cvtColor(grey, _BAYER[enc[6:10]]), dtype=np.uint8)
-        return grey
+            return _u8(cv2.cvtColor(grey, _BAYER[enc[6:10]]))
+        return _u8(grey)
     img = pixels.reshape(h, w, channels)
     if enc in _TO_BGR:
-        return np.asarray(cv2.cvtColor(img, _TO_BGR[enc]), dtype=np.uint8)
-    return img
+        return _u8(cv2.cvtColor(img, _TO_BGR[enc]))
+    return _u8(img)
+
+
+def _u8(array: object) -> npt.NDArray[np.uint8]:
+    out: npt.NDArray[np.uint8] = np.asarray(array, dtype=np.uint8)
+    return out

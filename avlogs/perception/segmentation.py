@@ -285,7 +285,7 @@ def _select_components(mask: NDArray[np.uint8], cfg: SegmentationConfig) -> NDAr
         keep = np.array([int(np.argmax(score)) + 1])
     lut = np.zeros(count, np.uint8)
     lut[keep] = 255
-    return _u8(lut[labels])
+    return _u8(lut[np.asarray(labels, dtype=np.intp)])
 
 
 def _fill_holes(mask: NDArray[np.uint8]) -> NDArray[np.uint8]:
