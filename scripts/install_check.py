@@ -1,9 +1,10 @@
 """Install avlogs as a user would, into a fresh virtual environment, and run the pipeline.
 
-Steps, each timed: create a virtual environment in a temporary folder; ``pip install
-torch==2.13.0`` (``--torch SPEC`` for another); ``pip install .`` (not editable, with its
-dependencies) of a copy of the files a clone of this checkout has (git's tracked and
-not-ignored files, so no ``build/`` or ``.venv/`` leaks in); check that ``avlogs`` is
+Steps, each timed: create a virtual environment in a temporary folder; install exactly
+the lock file (``--lock requirements.lock``: ``pip install --require-hashes --no-deps``);
+``pip install --no-deps .`` (not editable) of a copy of the files a clone of this
+checkout has (git's tracked and not-ignored files, so no ``build/`` or ``.venv/`` leaks
+in); ``pip check`` (the lock satisfies pyproject.toml's dependencies); check that ``avlogs`` is
 imported from that environment; then ``avlogs pipeline --preset tiny --out DIR`` in a
 folder outside the checkout. Exits 0 when the report was written. The simulator's Mesa
 libraries must be installed (``make sysdeps``).
@@ -53,7 +54,9 @@ def copy_clone(dest: Path) -> Path:
 
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__)
-    ap.add_argument("--torch", default="torch==2.13.0", help="torch requirement to install first")
+    ap.add_argument(
+        "--lock", type=Path, default=ROOT / "requirements.lock", help="the lock file to install"
+    )
     ap.add_argument("--python", default=sys.executable, help="interpreter for the venv")
     ap.add_argument(
         "--work", type=Path, default=None, help="folder to work in, kept (default: a temporary one)"
@@ -72,8 +75,11 @@ def main() -> int:
     try:
         src = copy_clone(work / "src")
         _step("venv", [args.python, "-m", "venv", str(venv)], work, env, times)
-        _step("torch", [python, "-m", "pip", "install", "-q", args.torch], work, env, times)
-        _step("install", [python, "-m", "pip", "install", "-q", "."], src, env, times)
+        lock = ["--require-hashes", "--no-deps", "-r", str(args.lock.resolve())]
+        _step("lock", [python, "-m", "pip", "install", "-q", *lock], work, env, times)
+        own = ["--no-deps", "--no-build-isolation", "."]
+        _step("install", [python, "-m", "pip", "install", "-q", *own], src, env, times)
+        _step("check", [python, "-m", "pip", "check"], src, env, times)
         probe = (
             "import sys, avlogs; from avlogs.io.manifest import embedded_manifest;"
             f" assert avlogs.__file__.startswith({str(venv)!r}), avlogs.__file__;"
