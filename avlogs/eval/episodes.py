@@ -37,6 +37,7 @@ from avlogs.eval.stats import (
     difference_interval,
     percentile_interval,
     ratio_interval,
+    resampled_clusters,
 )
 
 __all__ = [
@@ -157,8 +158,9 @@ def cluster_bootstrap(
         level: Coverage.
 
     Returns:
-        ``(low, high)``; ``(nan, nan)`` with a single flight (one grid tells nothing
-        about grid-to-grid variation).
+        ``(low, high)``; ``(nan, nan)``, for every ``statistic``, unless some class has
+        at least two flights (one flight per class tells nothing about grid-to-grid
+        variation: every draw is the data itself).
 
     Raises:
         EvalError: A table without the results columns or rows, or bad bootstrap
@@ -171,7 +173,8 @@ def cluster_bootstrap(
     if statistic is None:
         num, den = groups.sums(_correct(t)), groups.sums(np.ones(len(t)))
         return ratio_interval(weights, num, den, level=level)
-    if len(groups) < 2:
+    resampled = resampled_clusters(weights)  # the rule of the default statistic too
+    if resampled < 2:
         return float("nan"), float("nan")
     order = np.argsort(groups.codes, kind="stable")
     rows_of = np.split(order, np.cumsum(np.bincount(groups.codes, minlength=len(groups)))[:-1])
@@ -179,7 +182,7 @@ def cluster_bootstrap(
     for b in range(n_boot):  # an arbitrary statistic needs its rows; accuracy does not
         picked = np.repeat(np.arange(len(groups)), weights[b])
         stats[b] = statistic(t.iloc[np.concatenate([rows_of[i] for i in picked])])
-    return percentile_interval(stats, level=level, n_clusters=len(groups))
+    return percentile_interval(stats, level=level, n_clusters=resampled)
 
 
 @dataclass(frozen=True, slots=True)

@@ -3,10 +3,10 @@
 Input is a **steps table**: one row per step of each episode, with the columns of
 :data:`STEP_COLUMNS` (``step`` 0 is the start view; ``p_true`` the view's probability of
 the true class, ``top`` its most probable class name). A **move** *k* is the transition
-from step *k* to step *k + 1* of one episode, an episode being one (``flight``,
-``mode``, ``threshold``, ``starts``, ``train_seed``, ``variant``, ``episode``); the
-optional keys may be absent. Only consecutive steps make a move; a gap in an episode's
-step numbers makes none.
+from step *k* to step *k + 1* of one episode, an episode being one value of
+:data:`EPISODE_KEYS` (``flight``, ``mode``, ``threshold``, ``seed``, ``starts``,
+``train_seed``, ``variant``, ``episode``); the optional keys may be absent. Only
+consecutive steps make a move; a gap in an episode's step numbers makes none.
 
 :func:`move_effects` gives, per (variant, starts, mode, start ring), the share of moves
 that raised or lowered ``p_true``, its mean change, and how often the view's top class
@@ -55,8 +55,20 @@ STEP_COLUMNS: Final = (
     "start_ring",
 )
 
-#: Columns that name an episode; those after ``mode`` are optional.
-EPISODE_KEYS: Final = ("flight", "mode", "threshold", "starts", "train_seed", "variant", "episode")
+#: Columns that name an episode, in every table of episodes or their steps (the one key
+#: :mod:`avlogs.eval.fidelity` pairs on too). ``flight``, ``mode`` and ``episode`` are
+#: always there; the others are optional: a table without one (an older release, or a
+#: steps table, which has no ``seed``) is taken to hold a single value of it.
+EPISODE_KEYS: Final = (
+    "flight",
+    "mode",
+    "threshold",
+    "seed",
+    "starts",
+    "train_seed",
+    "variant",
+    "episode",
+)
 
 #: Columns of :func:`move_effects`; shares as fractions of the group's moves.
 MOVE_EFFECT_COLUMNS: Final = (

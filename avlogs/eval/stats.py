@@ -46,6 +46,7 @@ __all__ = [
     "percentile_interval",
     "ratio_draws",
     "ratio_interval",
+    "resampled_clusters",
 ]
 
 #: Bootstrap draws of every interval unless told otherwise.
@@ -239,7 +240,9 @@ def percentile_interval(
     Args:
         draws: (n_boot,) the statistic in each draw.
         level: Coverage, e.g. 0.95 for the 2.5 and 97.5 percentiles.
-        n_clusters: Clusters the draws resampled; below 2 the interval is undefined.
+        n_clusters: Clusters the draws resampled (:func:`resampled_clusters` of their
+            weights, not the number of clusters: one per class resamples none); below 2
+            the interval is undefined.
 
     Returns:
         ``(low, high)``, or ``(nan, nan)`` with fewer than 2 clusters or no finite draw.
@@ -267,7 +270,7 @@ def ratio_interval(
         ``(low, high)``; ``(nan, nan)`` when no stratum has 2 clusters.
     """
     draws = ratio_draws(weights, numerator, denominator)
-    return percentile_interval(draws, level=level, n_clusters=_resampled(weights))
+    return percentile_interval(draws, level=level, n_clusters=resampled_clusters(weights))
 
 
 def difference_interval(
@@ -289,12 +292,19 @@ def difference_interval(
         ``(low, high)``; ``(nan, nan)`` when no stratum has 2 clusters.
     """
     draws = ratio_draws(weights, *a) - ratio_draws(weights, *b)
-    return percentile_interval(draws, level=level, n_clusters=_resampled(weights))
+    return percentile_interval(draws, level=level, n_clusters=resampled_clusters(weights))
 
 
-def _resampled(weights: NDArray[np.int64]) -> int:
-    """The clusters the draws really resample: 0 when every draw is the same (one cluster
-    in all, or one per stratum), so the interval is undefined; else all of them."""
+def resampled_clusters(weights: NDArray[np.int64]) -> int:
+    """Return how many clusters the draws in ``weights`` really resample.
+
+    Every interval, whatever its statistic, passes this to :func:`percentile_interval`,
+    so all follow one rule: 0 when every draw is the same (one cluster in all, or one per
+    stratum), so the interval is undefined; else all K of them.
+
+    Args:
+        weights: (n_boot, K) from :func:`bootstrap_weights`.
+    """
     w = np.asarray(weights)
     if w.ndim != 2 or w.shape[0] == 0 or not (w != w[:1]).any():
         return 0

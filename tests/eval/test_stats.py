@@ -164,6 +164,34 @@ def test_one_flight_is_undefined_and_null_in_json():
     assert all(math.isnan(v) for v in bootstrap_ratio(["g"] * 3, None, [1, 0, 1]))
 
 
+#: Statistics an interval is asked of: the default (accuracy, vectorised) and custom ones.
+STATISTICS = {
+    "default": None,
+    "accuracy": lambda x: float(x["correct"].mean()),
+    "mean moves": lambda x: float(x["moves"].mean()),
+    "constant": lambda x: 0.5,
+}
+
+
+@pytest.mark.parametrize("statistic", list(STATISTICS), ids=list(STATISTICS))
+@pytest.mark.parametrize("per_class", [(1,), (1, 1), (1, 1, 1, 1, 1)])
+def test_no_interval_without_a_class_of_two_flights(statistic: str, per_class: tuple[int, ...]):
+    # One flight per class: every draw is the data itself, whatever the statistic.
+    t = episodes(3, per_class)
+    assert t["flight"].nunique() == len(per_class)
+    ci = cluster_bootstrap(t, STATISTICS[statistic], n_boot=60, seed=1)
+    assert all(math.isnan(v) for v in ci), ci
+    out = json.loads(dumps_strict({"ci": list(ci)}))
+    assert out == {"ci": [None, None]}
+
+
+@pytest.mark.parametrize("statistic", ["default", "accuracy", "mean moves"])
+def test_an_interval_once_one_class_has_two_flights(statistic: str):
+    t = episodes(3, (2, 1))
+    low, high = cluster_bootstrap(t, STATISTICS[statistic], n_boot=200, seed=1)
+    assert math.isfinite(low) and math.isfinite(high) and low <= high
+
+
 def test_paired_difference_uses_one_set_of_draws():
     a = episodes(7)
     b = a.assign(correct=~a["correct"].astype(bool))
