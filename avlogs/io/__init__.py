@@ -30,15 +30,9 @@ if TYPE_CHECKING:
         verify_manifest,
     )
     from avlogs.io.poses import PoseTrack, match_pose
-    from avlogs.io.reader import (
-        Flight,
-        FlightSummary,
-        Frame,
-        TopicInfo,
-        meta_from_record,
-        open_flight,
-    )
+    from avlogs.io.reader import Flight, Frame, open_flight
     from avlogs.io.rosbag2 import make_rosbag2_folder
+    from avlogs.io.summary import FlightSummary, TopicInfo, meta_from_record
     from avlogs.io.writer import FlightWriter, meta_to_record, partial_path
 
 __all__ = [

@@ -1,10 +1,10 @@
-"""Read flight logs: summary, frames with matched poses, one frame by log time.
+"""Read flight logs: frames with matched poses, one frame by log time, poses, messages.
 
-:func:`open_flight` checks the file (MCAP magic at both ends, a summary section) and
-reads only its summary and metadata; nothing stays open. :class:`Flight` then reads what
-is asked for, opening the file per call, so a ``Flight`` is a plain value that can be
-passed to worker processes. Every read goes through ``mcap``'s ``SeekingReader``; chunk
-CRCs are checked by default.
+:func:`open_flight` reads only the log's summary and metadata
+(:func:`avlogs.io.summary.read_summary`); nothing stays open. :class:`Flight` then reads
+what is asked for, opening the file per call, so a ``Flight`` is a plain value that can
+be passed to worker processes. Every read goes through ``mcap``'s ``SeekingReader``;
+chunk CRCs are checked by default.
 
 What a damaged file makes ``mcap``, the CDR decoder or libjpeg raise is translated into
 :class:`~avlogs.errors.LogFormatError` (``raise ... from err``) right where those
@@ -15,9 +15,9 @@ from __future__ import annotations
 
 import os
 from collections.abc import Iterator, Sequence
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, replace
 from pathlib import Path
-from typing import TYPE_CHECKING, Any, Final
+from typing import TYPE_CHECKING, Any
 
 from mcap.records import Channel, Message, Schema
 from rosbags.serde import SerdeError
@@ -25,25 +25,13 @@ from rosbags.serde import SerdeError
 from avlogs.errors import LogError, LogFormatError, TopicNotFoundError
 from avlogs.io import schema as s
 from avlogs.io.codec import deserialize, typestore
-from avlogs.io.mcapfile import (
-    check_file,
-    check_summary,
-    guarded,
-    mcap_errors,
-    open_reader,
-)
+from avlogs.io.mcapfile import guarded, open_reader
+from avlogs.io.poserows import POSE_TYPES, PoseRows
 from avlogs.io.prefetch import prefetch
 from avlogs.io.schema import DEFAULT_POSE_TOLERANCE_NS
 from avlogs.io.stamps import check_stamp_order, header_stamp_ns, ns_from_stamp
-from avlogs.types import (
-    CameraModel,
-    FlightKind,
-    FlightMeta,
-    FlightSource,
-    GridSpec,
-    Pose,
-    Split,
-)
+from avlogs.io.summary import FlightSummary, TopicInfo, read_summary
+from avlogs.types import CameraModel, FlightMeta, Pose
 
 if TYPE_CHECKING:  # numpy and the pose track load only when frames or poses are read
     import numpy as np
@@ -51,53 +39,7 @@ if TYPE_CHECKING:  # numpy and the pose track load only when frames or poses are
 
     from avlogs.io.poses import PoseMatch, PoseTrack
 
-__all__ = ["Flight", "FlightSummary", "Frame", "TopicInfo", "meta_from_record", "open_flight"]
-
-
-#: Pose topic types :meth:`Flight.read_poses` reads (``Odometry`` comes from imports).
-POSE_TYPES: Final = (s.TYPE_POSE_STAMPED, "nav_msgs/msg/Odometry")
-
-
-@dataclass(frozen=True, slots=True)
-class TopicInfo:
-    """One topic of a log: name, message type and message count."""
-
-    topic: str
-    msgtype: str
-    count: int
-    channel_id: int = 0
-
-
-@dataclass(frozen=True, slots=True)
-class FlightSummary:
-    """What the summary section of a log says, read without touching the messages."""
-
-    path: Path
-    size_bytes: int
-    profile: str
-    library: str
-    topics: tuple[TopicInfo, ...]
-    start_ns: int
-    end_ns: int
-    chunk_count: int
-    metadata: dict[str, dict[str, str]] = field(default_factory=dict)
-
-    @property
-    def duration_s(self) -> float:
-        """Seconds between the first and the last message."""
-        return max(0, self.end_ns - self.start_ns) / 1e9
-
-    @property
-    def message_count(self) -> int:
-        """Messages of all topics."""
-        return sum(t.count for t in self.topics)
-
-    def topic(self, name: str) -> TopicInfo | None:
-        """Return the info of topic ``name``, or ``None``."""
-        for info in self.topics:
-            if info.topic == name:
-                return info
-        return None
+__all__ = ["Flight", "Frame", "open_flight"]
 
 
 @dataclass(frozen=True, slots=True)
@@ -123,85 +65,18 @@ class Frame:
     pose_dt_ns: int | None
 
 
-def meta_from_record(record: dict[str, str], path: Path | str = "") -> FlightMeta:
-    """Parse an ``avlogs.flight`` metadata record into :class:`FlightMeta`."""
-    try:
-        grid = record.get(s.META_GRID)
-        seed = record.get(s.META_SEED)
-        camera = record.get(s.META_CAMERA)
-        extra = {
-            k[len(s.META_EXTRA_PREFIX) :]: v
-            for k, v in record.items()
-            if k.startswith(s.META_EXTRA_PREFIX)
-        }
-        kwargs: dict[str, Any] = {}
-        if camera:
-            kwargs["camera"] = CameraModel.from_json(camera)
-        return FlightMeta(
-            flight_id=record[s.META_FLIGHT_ID],
-            label=record.get(s.META_LABEL, ""),
-            kind=FlightKind(record[s.META_KIND]),
-            source=FlightSource(record[s.META_SOURCE]),
-            instance=record.get(s.META_INSTANCE, ""),
-            split=Split(record.get(s.META_SPLIT, Split.NONE.value)),
-            grid=GridSpec.from_json(grid) if grid else None,
-            generator=record.get(s.META_GENERATOR, ""),
-            generator_version=record.get(s.META_GENERATOR_VERSION, ""),
-            seed=int(seed) if seed else None,
-            extra=extra,
-            **kwargs,
-        )
-    except (KeyError, ValueError, TypeError, AttributeError) as err:  # fields of bad shape
-        raise LogFormatError(
-            f"Metadata record {s.METADATA_NAME!r} in {path} is malformed ({type(err).__name__}:"
-            f" {err}); it has keys {sorted(record)}. See docs/format.md for the fields."
-        ) from err
-
-
 def open_flight(path: str | os.PathLike[str], *, validate_crcs: bool = True) -> Flight:
     """Open a flight log and read its summary and metadata (nothing else).
 
     Raises:
         LogError: The file does not exist or cannot be read.
-        LogFormatError: Empty, not MCAP, no summary section, a damaged header or summary
-            (e.g. a chunk index pointing outside the file), or malformed metadata.
+        LogFormatError: The file is not a readable MCAP log with a summary section, or its
+            metadata is malformed (the cases: :func:`~avlogs.io.summary.read_summary`).
         LogTruncatedError: An MCAP file that ends early.
     """
     p = Path(path)
-    size = check_file(p)
-    f, reader = open_reader(p, validate_crcs)
-    with f, mcap_errors(p):
-        header = reader.get_header()
-        summary = reader.get_summary()
-        records = list(reader.iter_metadata()) if summary is not None else []
-    if summary is None:
-        raise LogFormatError(
-            f"{p} has no summary section, so it cannot be read by index. Rewrite it"
-            f" with `avlogs recover {p} --out FIXED.mcap`."
-        )
-    check_summary(p, summary, size)
-    metadata = {rec.name: dict(rec.metadata) for rec in records}
-    counts = summary.statistics.channel_message_counts if summary.statistics else {}
-    topics = []
-    for cid, channel in sorted(summary.channels.items()):
-        schema = summary.schemas.get(channel.schema_id)
-        name = schema.name if schema else ""
-        topics.append(TopicInfo(channel.topic, name, counts.get(cid, 0), cid))
-    stats = summary.statistics
-    flight_summary = FlightSummary(
-        path=p,
-        size_bytes=size,
-        profile=header.profile,
-        library=header.library,
-        topics=tuple(topics),
-        start_ns=stats.message_start_time if stats else 0,
-        end_ns=stats.message_end_time if stats else 0,
-        chunk_count=len(summary.chunk_indexes),
-        metadata=metadata,
-    )
-    record = metadata.get(s.METADATA_NAME)
-    meta = meta_from_record(record, p) if record is not None else None
-    return Flight(path=p, summary=flight_summary, meta=meta, validate_crcs=validate_crcs)
+    summary, meta = read_summary(p, validate_crcs)
+    return Flight(path=p, summary=summary, meta=meta, validate_crcs=validate_crcs)
 
 
 @dataclass(frozen=True, slots=True)
@@ -459,16 +334,7 @@ class Flight:
         return self._read_track(info, t_ns - 2 * tol_ns, t_ns + 2 * tol_ns + 1)
 
     def _read_track(self, info: TopicInfo, start_ns: int | None, end_ns: int | None) -> PoseTrack:
-        from avlogs.io.poses import PoseTrack
-
-        stamps: list[int] = []
-        positions: list[tuple[float, float, float]] = []
-        quats: list[tuple[float, float, float, float]] = []
+        rows = PoseRows(info.topic)
         for _, _, message in self.iter_raw([info.topic], start_ns, end_ns):
-            msg = self._decode(message.data, info.msgtype)
-            # PoseStamped has .pose.position; nav_msgs/Odometry has .pose.pose.position.
-            p = msg.pose.pose if hasattr(msg.pose, "pose") else msg.pose
-            stamps.append(ns_from_stamp(msg.header.stamp))
-            positions.append((p.position.x, p.position.y, p.position.z))
-            quats.append((p.orientation.x, p.orientation.y, p.orientation.z, p.orientation.w))
-        return PoseTrack.build(stamps, positions, quats, topic=info.topic, source=str(self.path))
+            rows.add(self._decode(message.data, info.msgtype))
+        return rows.track(str(self.path))
