@@ -1,41 +1,43 @@
 """Map one flight — free flight, grid scan or replayed episode — onto rerun entities.
 
-:func:`log_flight` logs the static scene (object, grid lattice, pinhole, image centre,
-series styles), the frames and camera poses (sent as columns, a batch at a time), the
-recomputed perception layers (:mod:`avlogs.viz.layers`) and what is drawn beside the
-frames (:mod:`avlogs.viz.overlays`). An episode is read once, with
+:func:`log_flight` checks that the flight has frames to show, says what it lacks, and
+makes one pass over it: the static scene, frames and camera poses go through
+:class:`~avlogs.viz.scene.SceneLogger`, the recomputed perception layers through
+:mod:`avlogs.viz.layers`, what is drawn beside the frames through
+:mod:`avlogs.viz.overlays`. An episode is read once, with
 :func:`avlogs.io.episode.read_episode`. Entity paths are in :mod:`avlogs.viz.entities`.
 
 Frames and poses come from one pass over the log (:func:`_iter_images`): they share its
 chunks, so :meth:`~avlogs.io.Flight.iter_frames`, which reads every pose before the
-first frame, would read the file twice. The camera poses are matched to the frames with
-the same rule (:func:`avlogs.io.match_pose`) once the pass is over and sent then; rerun
-orders rows by their time columns, not by when they were sent.
+first frame, would read the file twice. The poses are collected as
+:meth:`~avlogs.io.Flight.read_poses` collects them (:class:`avlogs.io.poserows.PoseRows`)
+and matched to the frames with the same rule (:func:`avlogs.io.match_pose`) once the
+pass is over, and sent then; rerun orders rows by their time columns, not by when they
+were sent.
 """
 
 from __future__ import annotations
 
 import math
 from collections.abc import Callable, Iterator
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from pathlib import Path
-from typing import Any, Final
-
-import numpy as np
+from typing import Any
 
 from avlogs.errors import LogFormatError, ViewError
 from avlogs.io import Flight
 from avlogs.io import schema as s
 from avlogs.io.episode import EPISODE_TOPICS, EpisodeLog, read_episode
-from avlogs.io.poses import PoseTrack, match_pose
-from avlogs.io.reader import POSE_TYPES
+from avlogs.io.poserows import POSE_TYPES, PoseRows
+from avlogs.io.poses import match_pose
 from avlogs.io.stamps import ns_from_stamp
-from avlogs.types import BEBOP2_CAMERA, CameraModel, FlightKind, Pose
+from avlogs.types import BEBOP2_CAMERA, FlightKind, Pose
 from avlogs.viz import entities as e
 from avlogs.viz._rerun import import_rerun
 from avlogs.viz.config import ViewConfig
-from avlogs.viz.layers import OBJECT_COLOUR, build_layers, log_layers, log_mask_classes
+from avlogs.viz.layers import build_layers, log_layers
 from avlogs.viz.overlays import OverlayLogger, Overlays
+from avlogs.viz.scene import SceneLogger
 
 __all__ = [
     "FlightRecording",
@@ -44,9 +46,6 @@ __all__ = [
     "flight_id",
     "log_flight",
 ]
-
-#: Frames sent per ``send_columns`` call (bounds the memory held for one send).
-_BATCH_FRAMES: Final = 64
 
 
 @dataclass(frozen=True, slots=True)
@@ -111,52 +110,8 @@ def check_flight(flight: Flight, config: ViewConfig) -> None:
         )
 
 
-def _media_type(data: bytes) -> str:
-    return "image/png" if data[:4] == b"\x89PNG" else "image/jpeg"
-
-
-@dataclass(frozen=True, slots=True)
-class _Queued:
-    step: int
-    log_time_ns: int
-    data: bytes
-
-
-@dataclass(slots=True)
-class _PoseRows:
-    """The poses of one topic as read, in log-time order (what ``Flight.read_poses`` reads)."""
-
-    topic: str
-    stamps_ns: list[int] = field(default_factory=list)
-    positions_m: list[tuple[float, float, float]] = field(default_factory=list)
-    orientations_xyzw: list[tuple[float, float, float, float]] = field(default_factory=list)
-
-    def add(self, msg: Any) -> None:
-        # PoseStamped has .pose.position; nav_msgs/Odometry has .pose.pose.position.
-        p = msg.pose.pose if hasattr(msg.pose, "pose") else msg.pose
-        self.stamps_ns.append(ns_from_stamp(msg.header.stamp))
-        self.positions_m.append((p.position.x, p.position.y, p.position.z))
-        self.orientations_xyzw.append(
-            (p.orientation.x, p.orientation.y, p.orientation.z, p.orientation.w)
-        )
-
-    def track(self, flight: Flight) -> PoseTrack:
-        """The pose track, as ``Flight.read_poses`` builds it.
-
-        Raises:
-            LogFormatError: The stamps go backwards.
-        """
-        return PoseTrack.build(
-            self.stamps_ns,
-            self.positions_m,
-            self.orientations_xyzw,
-            topic=self.topic,
-            source=str(flight.path),
-        )
-
-
 def _iter_images(
-    flight: Flight, image_topic: str, poses: _PoseRows | None
+    flight: Flight, image_topic: str, poses: PoseRows | None
 ) -> Iterator[tuple[int, int, int, bytes]]:
     """Yield ``(index, log_time_ns, stamp_ns, data)`` of every frame on ``image_topic``
     (as ``Flight.iter_frames(decode=False)`` does), collecting ``poses.topic`` into
@@ -181,141 +136,6 @@ def _iter_images(
             index += 1
         elif poses is not None:
             poses.add(msg)
-
-
-class _FlightLogger:
-    """Logs one flight into a recording stream (the state of one pass)."""
-
-    def __init__(self, rr: Any, rec: Any, flight: Flight, camera: CameraModel) -> None:
-        self.rr = rr
-        self.rec = rec
-        self.flight = flight
-        self.camera = camera
-        self.batch: list[_Queued] = []
-
-    # -- static scene ----------------------------------------------------------------
-    def log_static(self) -> None:
-        rr, rec, cam = self.rr, self.rec, self.camera
-        meta = self.flight.meta
-        rec.log(e.WORLD, rr.ViewCoordinates.RIGHT_HAND_Z_UP, static=True)
-        grid = meta.grid if meta else None
-        size_m = 0.1 * grid.standoff_m if grid else 0.02
-        label = meta.label if meta and meta.label else "object"
-        rec.log(
-            e.OBJECT,
-            rr.Points3D([[0.0, 0.0, 0.0]], radii=[size_m], colors=[OBJECT_COLOUR], labels=[label]),
-            static=True,
-        )
-        if grid is not None:
-            cells = [
-                grid.cell_position_m(ix, iy)
-                for iy in range(-grid.half_y, grid.half_y + 1)
-                for ix in range(-grid.half_x, grid.half_x + 1)
-            ]
-            rec.log(
-                e.GRID,
-                rr.Points3D(cells, radii=[0.12 * grid.spacing_m], colors=[(150, 150, 150)]),
-                static=True,
-            )
-        plane_m = 0.3 * grid.standoff_m if grid else 0.1
-        if cam.intrinsics_known:
-            rec.log(
-                e.IMAGE,
-                rr.Pinhole(
-                    image_from_camera=[
-                        [cam.fx_px, 0, cam.cx_px],
-                        [0, cam.fy_px, cam.cy_px],
-                        [0, 0, 1],
-                    ],
-                    resolution=[cam.width_px, cam.height_px],
-                    camera_xyz=rr.ViewCoordinates.RDF,
-                    image_plane_distance=plane_m,
-                ),
-                static=True,
-            )
-            centre, label = (cam.cx_px, cam.cy_px), "centre"
-        else:  # no pinhole to place the image in 3D: the frames show in 2D only
-            centre, label = (cam.width_px / 2, cam.height_px / 2), "image centre (no intrinsics)"
-        rec.log(
-            e.CENTRE,
-            rr.Points2D([centre], radii=[5.0], colors=[(255, 255, 255)], labels=[label]),
-            static=True,
-        )
-        log_mask_classes(rr, rec)
-        rec.log(
-            e.THRESHOLD,
-            rr.SeriesLines(names=["threshold"], colors=[(128, 128, 128)], widths=[1.5]),
-            static=True,
-        )
-        rec.log(
-            e.DECISION,
-            rr.SeriesPoints(
-                names=["decision"], colors=[(0, 0, 0)], markers=["diamond"], marker_sizes=[8.0]
-            ),
-            static=True,
-        )
-
-    def describe(self, frames: int, episode: EpisodeLog | None) -> None:
-        meta = self.flight.meta
-        if meta is None:
-            text = f"{self.flight.path.name}: not an avlogs flight; {frames} frames"
-        else:
-            text = f"{meta.flight_id}: {meta.kind.value} of a {meta.label or 'unlabelled'}"
-            if meta.instance:
-                text += f" ({meta.instance})"
-            text += f", {frames} frames, source {meta.source.value}"
-            if episode is not None:
-                text += f"; {episode.mode or '?'} replay of {episode.source_flight or '?'}"
-                if episode.threshold is not None:
-                    text += f", threshold {episode.threshold:g}"
-        self.log_text(text)
-
-    def log_text(self, text: str, level: str = "INFO") -> None:
-        self.rec.log(e.LOG, self.rr.TextLog(text, level=level))
-
-    # -- per frame -------------------------------------------------------------------
-    def add_frame(self, step: int, log_time_ns: int, data: bytes) -> None:
-        """Queue a frame for the next columnar send."""
-        self.batch.append(_Queued(step, log_time_ns, data))
-        if len(self.batch) >= _BATCH_FRAMES:
-            self.send_frames()
-
-    def _indexes(self, steps: list[int], log_times_ns: list[int]) -> list[Any]:
-        return [
-            self.rr.TimeColumn(e.TIMELINE_STEP, sequence=steps),
-            self.rr.TimeColumn(
-                e.TIMELINE_TIME, timestamp=np.array(log_times_ns, dtype="datetime64[ns]")
-            ),
-        ]
-
-    def send_frames(self) -> None:
-        """Send the queued frames as columns (far cheaper than a log per row)."""
-        if not self.batch:
-            return
-        rr, batch = self.rr, self.batch
-        self.rec.send_columns(
-            e.RGB,
-            indexes=self._indexes([b.step for b in batch], [b.log_time_ns for b in batch]),
-            columns=rr.EncodedImage.columns(
-                blob=[b.data for b in batch],
-                media_type=[_media_type(b.data) for b in batch],
-                draw_order=np.full(len(batch), -20.0, dtype=np.float32),
-            ),
-        )
-        self.batch = []
-
-    def send_poses(self, steps: list[int], log_times_ns: list[int], poses: list[Pose]) -> None:
-        """Send the camera pose of each logged frame as ``Transform3D`` columns."""
-        if not poses:
-            return
-        self.rec.send_columns(
-            e.CAMERA,
-            indexes=self._indexes(steps, log_times_ns),
-            columns=self.rr.Transform3D.columns(
-                translation=np.array([p.position_m for p in poses], dtype=np.float64),
-                quaternion=np.array([p.orientation_xyzw for p in poses], dtype=np.float64),
-            ),
-        )
 
 
 def _missing(flight: Flight, config: ViewConfig, episode: EpisodeLog | None) -> list[str]:
@@ -386,7 +206,7 @@ def log_flight(
         episode = episode_of(flight)
     overlays = Overlays.of_episode(episode) if episode else Overlays.of_flight(flight)
     camera = flight.meta.camera if flight.meta else BEBOP2_CAMERA
-    lg = _FlightLogger(rr, rec, flight, camera)
+    lg = SceneLogger(rr, rec, flight, camera)
     drawn = OverlayLogger(rr, rec, overlays, (camera.cx_px, camera.cy_px))
     info = flight.summary.topic(cfg.image_topic)
     frames_total = info.count if info else 0
@@ -402,7 +222,7 @@ def log_flight(
 
     steps = perceived = 0
     last = (0, first_ns)
-    poses = _PoseRows(cfg.pose_topic) if flight.summary.topic(cfg.pose_topic) else None
+    poses = PoseRows(cfg.pose_topic) if flight.summary.topic(cfg.pose_topic) else None
     # Per frame: (index, log time, stamp), the poses matched once the pass is over.
     shots: list[tuple[int, int, int]] = []
     for i, log_time_ns, stamp_ns, data in _iter_images(flight, cfg.image_topic, poses):
@@ -425,7 +245,7 @@ def log_flight(
     lg.send_frames()
     positions: list[tuple[float, float, float]] = []
     if poses is not None:
-        track = poses.track(flight)
+        track = poses.track(str(flight.path))
         sent: tuple[list[int], list[int], list[Pose]] = ([], [], [])
         for i, log_time_ns, stamp_ns in shots:
             pose, _ = match_pose(track, stamp_ns)
