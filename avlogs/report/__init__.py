@@ -6,6 +6,12 @@ with intervals that resample grids, the spread over training seeds, accuracy by 
 ring, what each move did, the training-data ablation, the provenance, the confusion
 matrices of the offline, passive and active modes, the training
 curves, the threshold sweep, the distribution of moves and an example episode strip.
+The modules by job: :mod:`~avlogs.report.sources` reads the results,
+:mod:`~avlogs.report.tables`, :mod:`~avlogs.report.verdicts` and
+:mod:`~avlogs.report.provenance` gather the numbers, :mod:`~avlogs.report.figures`
+draws, :mod:`~avlogs.report.page` (with :mod:`~avlogs.report.cells`,
+:mod:`~avlogs.report.sections`, :mod:`~avlogs.report.provenance_tables`) formats and
+:mod:`~avlogs.report.render` renders; :mod:`~avlogs.report.build` runs them in turn.
 """
 
 from __future__ import annotations
@@ -15,7 +21,7 @@ from typing import TYPE_CHECKING
 from avlogs._lazy import attach
 
 if TYPE_CHECKING:
-    from avlogs.report.build import PAPER_ACCURACY, build_report, verdict
+    from avlogs.report.build import build_report
     from avlogs.report.figures import (
         plot_confusion_panels,
         plot_episode_strip,
@@ -23,6 +29,8 @@ if TYPE_CHECKING:
         plot_rings,
         plot_sweep,
     )
+    from avlogs.report.order import PAPER_ACCURACY
+    from avlogs.report.verdicts import verdict
 
 __all__ = [
     "PAPER_ACCURACY",

@@ -16,7 +16,7 @@ import pytest
 from avlogs.errors import ReportError
 from avlogs.replay.results import load_results
 from avlogs.report import PAPER_ACCURACY, build_report
-from avlogs.report.build import ACCURACY_COLUMNS
+from avlogs.report.tables import ACCURACY_COLUMNS
 from tests.report.conftest import MAIN_THRESHOLD, SWEEP_THRESHOLD, write_run
 
 XHTML = "{http://www.w3.org/1999/xhtml}"

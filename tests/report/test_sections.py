@@ -16,14 +16,8 @@ import pytest
 from avlogs.eval.moves import hurting_moves, move_effects
 from avlogs.replay.results import load_results, load_steps
 from avlogs.report import build_report
-from avlogs.report.build import (
-    ABLATION_COLUMNS,
-    HEADLINE_COLUMNS,
-    PAPER_CAVEAT,
-    order_modes,
-    order_rings,
-    order_starts,
-)
+from avlogs.report.order import PAPER_CAVEAT, order_modes, order_rings, order_starts
+from avlogs.report.tables import ABLATION_COLUMNS, HEADLINE_COLUMNS
 from tests.report.conftest import RINGS, write_run
 from tests.report.test_build import headings, parse_strict, reject_constant, texts
 
