@@ -49,7 +49,7 @@ from avlogs.report.order import (
 from avlogs.report.page import build_page
 from avlogs.report.provenance import build_provenance
 from avlogs.report.render import data_uri, render_html, render_markdown
-from avlogs.report.sources import check_distinct, load_offline, load_sources
+from avlogs.report.sources import check_distinct, load_offline, load_sources, skipped_flights
 from avlogs.report.tables import (
     ACCURACY_COLUMNS,
     HEADLINE_COLUMNS,
@@ -259,6 +259,7 @@ def build_report(
         "modes_present": modes,
         "provenance": build_provenance(sources, command, created),
         "headline": headline_table.to_dict(orient="records"),
+        "skipped_flights": skipped_flights(sources),
         "paper_caveat": PAPER_CAVEAT,
         "seeds": seeds,
         "verdicts": verdicts,

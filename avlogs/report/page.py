@@ -11,7 +11,10 @@ from typing import Any
 import pandas as pd
 
 from avlogs.report.cells import Table, fmt_pct, points, starts_name, table_of
-from avlogs.report.provenance_tables import provenance_tables
+from avlogs.report.provenance_tables import (
+    environment_table,
+    provenance_tables,
+)
 from avlogs.report.sections import (
     ACCURACY_CELLS,
     FIDELITY_CELLS,
@@ -22,6 +25,7 @@ from avlogs.report.sections import (
     flips_text,
     headline_table,
     rings_table,
+    skipped_lines,
 )
 
 __all__ = ["ReportPage", "build_page"]
@@ -33,7 +37,9 @@ class ReportPage:
 
     Optional sections are None (or empty) where the results cannot give them: ``rings``
     without start rings, ``moves`` and ``hurting`` without ``steps.parquet``,
-    ``ablation`` with one training-data variant, ``seeds_note`` with one seed.
+    ``ablation`` with one training-data variant, ``seeds_note`` with one seed,
+    ``environment`` where no run recorded its environment, ``skipped`` where no grid was
+    skipped.
     """
 
     title: str
@@ -64,6 +70,8 @@ class ReportPage:
     hurting: Table | None = None
     ablation: Table | None = None
     sweep_starts: str = ""
+    environment: Table | None = None
+    skipped: tuple[str, ...] = ()
 
 
 def build_page(
@@ -81,7 +89,8 @@ def build_page(
         summary: What ``summary.json`` holds (title, threshold, class names, headline,
             verdicts per start distribution, comparisons with ``difference``,
             ``ci_low``, ``ci_high`` as fractions, rings, move effects, ablation,
-            provenance); sections it lacks are left out.
+            skipped grids, provenance with environments); sections it lacks are left
+            out.
         acc: The accuracy table of the main start distribution, one row per mode
             (fractions; NaN where not defined).
         per_class: Per mode, :func:`~avlogs.eval.metrics.classification_table` (rows
@@ -149,4 +158,6 @@ def build_page(
         ),
         ablation=ablation_table(summary.get("ablation")),
         sweep_starts=str(summary.get("sweep_starts") or ""),
+        environment=environment_table(summary.get("provenance") or {}),
+        skipped=skipped_lines(summary.get("skipped_flights")),
     )

@@ -1,6 +1,7 @@
 """Format the report's results sections for the page: the headline by start
-distribution, accuracy by start ring, the per-move analysis, the ablation, and the
-columns of the accuracy, fidelity, sweep, moves and hurting-moves tables."""
+distribution and the grids a start distribution skipped, accuracy by start ring, the
+per-move analysis, the ablation, and the columns of the accuracy, fidelity, sweep, moves
+and hurting-moves tables."""
 
 from __future__ import annotations
 
@@ -32,6 +33,7 @@ __all__ = [
     "flips_text",
     "headline_table",
     "rings_table",
+    "skipped_lines",
 ]
 
 
@@ -224,3 +226,30 @@ def ablation_table(records: list[dict[str, Any]] | None) -> Table | None:
             for v in variants
         ),
     )
+
+
+def skipped_lines(records: list[dict[str, Any]] | None) -> tuple[str, ...]:
+    """Per start distribution, the grids skipped (no episode replayed on them): how many,
+    which, and why (``summary.json``'s ``skipped_flights``; a grid skipped by several
+    results folders, e.g. one per training seed, counts once)."""
+    lines = []
+    for starts in unique(r["starts"] for r in records or ()):
+        # The reason ends the sentence: its own full stop goes.
+        rows = [
+            r | {"reason": r["reason"].rstrip(".")} for r in records or () if r["starts"] == starts
+        ]
+        flights = unique(r["flight"] for r in rows)
+        why = {
+            f: "; ".join(unique(r["reason"] for r in rows if r["flight"] == f and r["reason"]))
+            for f in flights
+        }
+        if len(set(why.values())) == 1 and why[flights[0]]:  # one reason for all: said once
+            names = f"{', '.join(flights)} — {why[flights[0]]}"
+        else:
+            names = ", ".join(f"{f} ({why[f]})" if why[f] else f for f in flights)
+        n = len(flights)
+        lines.append(
+            f"{n} grid{'s' if n != 1 else ''} skipped with {starts_name(starts)} starts, so no"
+            f" episode was replayed on {'them' if n != 1 else 'it'}: {names}."
+        )
+    return tuple(lines)

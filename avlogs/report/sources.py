@@ -5,7 +5,8 @@ runs' offline evaluations.
 :class:`Source`: its table with the provenance columns (start distribution, training
 seed, variant, start ring, engine, run) filled from the configs where an earlier release
 left them out, its config, its steps and its run's ``config.json``. :func:`load_offline`
-reads a run's offline frames as a results table.
+reads a run's offline frames as a results table, :func:`skipped_flights` the grids a
+replay skipped.
 """
 
 from __future__ import annotations
@@ -27,6 +28,7 @@ __all__ = [
     "load_offline",
     "load_sources",
     "read_json",
+    "skipped_flights",
 ]
 
 
@@ -156,3 +158,23 @@ def load_sources(dirs: list[Path], run_dir: Path | None) -> list[Source]:
                 " (or of models trained on the same classes) together."
             )
     return sources
+
+
+def skipped_flights(sources: list[Source]) -> list[dict[str, str]]:
+    """Return the grids each results folder skipped, as its ``config.json`` lists them
+    (``skipped_flights``: a grid on which no start cell qualified), one row a folder and
+    grid with its start distribution and the reason; malformed items are left out."""
+    rows: list[dict[str, str]] = []
+    for s in sources:
+        items = s.config.get("skipped_flights")
+        for item in items if isinstance(items, list) else ():
+            if isinstance(item, dict) and item.get("flight") not in (None, ""):
+                rows.append(
+                    {
+                        "starts": _starts_of(s.config),
+                        "flight": str(item["flight"]),
+                        "reason": str(item.get("reason") or ""),
+                        "results": str(s.folder),
+                    }
+                )
+    return rows

@@ -2,15 +2,18 @@
 
 from __future__ import annotations
 
+import json
 from collections.abc import Callable, Sequence
 from dataclasses import replace
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 import pandas as pd
 import pytest
 
 from avlogs.io import open_flight
+from avlogs.io.environment import describe_environment
 from avlogs.models import CnnConfig, FastClassifier, build_model
 from avlogs.perception import PerceptionConfig
 from avlogs.replay.engine import EpisodeConfig
@@ -59,6 +62,36 @@ def write_run(run: Path, class_names: Sequence[str]) -> Path:
             "p_max": [0.9, 0.6, 0.8, 0.7, 0.9, 0.55],
         }
     ).to_csv(run / "eval_offline" / "predictions.csv", index=False)
+    return run
+
+
+def machine_environment(**changes: Any) -> dict[str, Any]:
+    """This machine's environment as a run records it (``config.json``'s
+    ``environment``), with ``changes`` for another machine (``packages`` merged)."""
+    env = describe_environment()
+    packages = env["packages"] | changes.pop("packages", {})
+    return env | {"packages": packages} | changes
+
+
+def write_run_config(
+    run: Path,
+    *,
+    environment: dict[str, Any] | None = None,
+    root: Path | None = None,
+    manifest: Path | None = None,
+) -> Path:
+    """Write a training run's ``config.json`` as ``avlogs train`` does: its seed, its data
+    (manifest, data root, variant) and, unless None, its environment."""
+    run.mkdir(parents=True, exist_ok=True)
+    data: dict[str, Any] = {"variant": "default", "kinds": ["free"]}
+    if manifest is not None:
+        data["manifest"] = str(manifest)
+    if root is not None:
+        data["root"] = str(root)
+    config: dict[str, Any] = {"train": {"seed": 0}, "data": data}
+    if environment is not None:
+        config["environment"] = environment
+    (run / "config.json").write_text(json.dumps(config, indent=1))
     return run
 
 
@@ -116,6 +149,8 @@ def make_results(tmp_path: Path) -> Callable[..., Path]:
     inner two with ``near``). ``steps=True`` writes ``steps.parquet`` too (one row per
     step, ``p_true`` drawn); ``legacy=True`` writes a table of an earlier release (without
     the start, seed and variant columns) and a config without provenance.
+    ``environment`` and ``skipped`` go into the config as a replay records them
+    (``environment``, ``skipped_flights``).
     """
 
     def factory(
@@ -133,6 +168,8 @@ def make_results(tmp_path: Path) -> Callable[..., Path]:
         legacy: bool = False,
         p_correct: float = 0.6,
         name: str | None = None,
+        environment: dict[str, Any] | None = None,
+        skipped: Sequence[dict[str, str]] = (),
     ) -> Path:
         rng = np.random.default_rng(seed)
         rings = RINGS if starts == "uniform" else RINGS[:2]
@@ -223,6 +260,10 @@ def make_results(tmp_path: Path) -> Callable[..., Path]:
                 "variant": variant,
                 "starts": starts,
             }
+        if environment is not None:
+            config["environment"] = environment
+        if skipped:
+            config["skipped_flights"] = list(skipped)
         folder = tmp_path / (name or f"results-{seed}-{starts}-{train_seed}-{variant}")
         save_results(folder, table, config)
         if steps:
