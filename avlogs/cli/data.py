@@ -23,15 +23,16 @@ from avlogs.io.manifest import embedded_manifest
 
 
 def add_parser(sub: Any) -> None:
-    """Register the ``data`` verb and its ``add``, ``verify`` and ``sheet`` actions."""
+    """Register the ``data`` verb: ``add``, ``verify``, ``fingerprint`` and ``sheet``."""
     p = add_verb(
         sub,
         "data",
         "add flights to a manifest, verify a dataset against it, or draw a contact sheet",
         "Dataset tools: `add` appends hashed entries for flight logs (imported or any) to a"
         " manifest, creating it if missing; `verify` checks files, checksums, labels and ids"
-        " against a manifest; `sheet` draws a contact sheet PNG of a grid-scan flight. The"
-        " manifest schema: docs/manifest.md.",
+        " against a manifest; `fingerprint` records each flight's content so that a flight"
+        " regenerated on another CPU is checked within tolerance; `sheet` draws a contact"
+        " sheet PNG of a grid-scan flight. The manifest schema: docs/manifest.md.",
     )
     actions = p.add_subparsers(dest="action", metavar="ACTION", parser_class=type(p))
     _add_add(actions)
@@ -43,6 +44,22 @@ def add_parser(sub: Any) -> None:
         help="data root (default: the manifest's `root`, relative to its folder)",
     )
     v.add_argument("--json", action="store_true", help="print problems as JSON")
+    f = add_action(
+        actions,
+        "fingerprint",
+        "write MANIFEST.fingerprints.npz: each flight's content, checked on regeneration",
+    )
+    f.add_argument(
+        "--manifest", type=in_path, required=True, metavar="FILE.yaml", help="manifest YAML"
+    )
+    f.add_argument(
+        "--root",
+        type=in_dir,
+        default=None,
+        metavar="DIR",
+        help="data root holding the manifest's own files (default: the manifest's `root`)",
+    )
+    f.add_argument("--quiet", action="store_true", help="no progress")
     s = add_action(actions, "sheet", "contact sheet PNG of a grid-scan flight")
     s.add_argument("flight", type=in_path, metavar="FLIGHT", help="grid-scan flight (.mcap)")
     s.add_argument(
@@ -125,6 +142,8 @@ def run(args: argparse.Namespace) -> int:
         return _add(args)
     if args.action == "verify":
         return _verify(args)
+    if args.action == "fingerprint":
+        return _fingerprint(args)
     if args.action == "sheet":
         from avlogs.sim import make_grid_sheet
 
@@ -134,12 +153,14 @@ def run(args: argparse.Namespace) -> int:
         )
         print(json.dumps({"out": str(out)}) if args.json else f"wrote {out}")
         return 0
-    raise ConfigError("`avlogs data` needs an action: add, verify or sheet (see --help).")
+    raise ConfigError(
+        "`avlogs data` needs an action: add, verify, fingerprint or sheet (see --help)."
+    )
 
 
 def _add(args: argparse.Namespace) -> int:
     from avlogs.io.jsonutil import dumps_strict
-    from avlogs.io.manifest import add_flights
+    from avlogs.io.manifest_add import add_flights
 
     report = add_flights(
         args.manifest,
@@ -179,8 +200,32 @@ def _add(args: argparse.Namespace) -> int:
     return 0
 
 
+def _fingerprint(args: argparse.Namespace) -> int:
+    from avlogs.io.contract import fingerprint_manifest, fingerprints_path, save_fingerprints
+    from avlogs.io.manifest import load_manifest, manifest_root
+
+    mpath = Path(args.manifest)
+    manifest = load_manifest(mpath)
+    root = manifest_root(mpath, manifest, args.root)
+    count = [0]
+
+    def tick(fid: str) -> None:
+        count[0] += 1
+        if not args.quiet:
+            print(f"\r{count[0]}/{len(manifest.entries)} {fid:<40}", end="", file=sys.stderr)
+
+    prints = fingerprint_manifest(manifest, root, tick)
+    if not args.quiet:
+        print(file=sys.stderr)
+    out = save_fingerprints(prints, fingerprints_path(mpath))
+    frames = sum(len(p.frames) for p in prints.values())
+    print(f"wrote {out}: {len(prints)} flights, {frames} frames")
+    return 0
+
+
 def _verify(args: argparse.Namespace) -> int:
-    from avlogs.io.manifest import load_manifest, manifest_root, verify_manifest
+    from avlogs.io.manifest import load_manifest, manifest_root
+    from avlogs.io.manifest_verify import verify_manifest
 
     mpath = Path(args.manifest)
     manifest = load_manifest(mpath)

@@ -77,6 +77,7 @@ def run(args: argparse.Namespace) -> int:
 
 
 def _simulate(args: argparse.Namespace, executor: Executor) -> int:
+    from avlogs.io.contract import fingerprints_path, load_fingerprints, save_fingerprints
     from avlogs.sim import (
         build_preset,
         generate_dataset,
@@ -91,12 +92,14 @@ def _simulate(args: argparse.Namespace, executor: Executor) -> int:
         root = manifest_root(mpath, manifest, args.out)
         out_manifest: Path | None = None
         strict = True
+        prints = load_fingerprints(fingerprints_path(mpath))
     else:
         preset = args.preset or "tiny"
         manifest = build_preset(preset, args.seed)
         root = Path(args.out) if args.out is not None else Path("runs") / f"sim-{preset}"
         out_manifest = root / "manifest.yaml"
         strict = False
+        prints = load_fingerprints(fingerprints_path(out_manifest))
         if out_manifest.is_file():  # resume: reuse checksums of flights with equal specs
             old = {e.flight_id: e for e in load_manifest(out_manifest).entries}
             manifest = replace(
@@ -123,7 +126,12 @@ def _simulate(args: argparse.Namespace, executor: Executor) -> int:
             manifest, entries=tuple(e for e in manifest.entries if e.flight_id in set(args.only))
         )
         report = generate_dataset(
-            sub, root, workers=executor, progress=not args.quiet, strict_sha=strict
+            sub,
+            root,
+            workers=executor,
+            progress=not args.quiet,
+            strict_sha=strict,
+            fingerprints=prints,
         )
         done = {e.flight_id: e.sha256 for e in report.manifest.entries}
         full = replace(
@@ -142,7 +150,13 @@ def _simulate(args: argparse.Namespace, executor: Executor) -> int:
             progress=not args.quiet,
             manifest_out=out_manifest,
             strict_sha=strict,
+            fingerprints=prints,
         )
+    if out_manifest is not None and report.fingerprints:  # a preset's new flights
+        kept = {e.flight_id for e in manifest.entries}
+        fresh = {k: v for k, v in prints.items() if k in kept} | report.fingerprints
+        save_fingerprints(fresh, fingerprints_path(out_manifest))
+    held = _contract_line(report.verdicts)
     frames = sum(e.frames for e in report.manifest.entries if e.flight_id in report.generated)
     if args.json:
         print(
@@ -154,6 +168,13 @@ def _simulate(args: argparse.Namespace, executor: Executor) -> int:
                     "seconds": report.seconds,
                     "root": str(root),
                     "manifest": None if out_manifest is None else str(out_manifest),
+                    "identical": sum(v.result == "identical" for v in report.verdicts.values()),
+                    "within_tolerance": sum(
+                        v.result == "within_tolerance" for v in report.verdicts.values()
+                    ),
+                    "max_abs_diff": max(
+                        (v.max_abs_diff for v in report.verdicts.values()), default=None
+                    ),
                 }
             )
         )
@@ -162,5 +183,21 @@ def _simulate(args: argparse.Namespace, executor: Executor) -> int:
         f"simulated {len(report.generated)} flights ({frames} frames) in {report.seconds:.1f} s,"
         f" skipped {len(report.skipped)} already present; data root {root}"
         + (f", manifest {out_manifest}" if out_manifest is not None else "")
+        + held
     )
     return 0
+
+
+def _contract_line(verdicts: dict[str, Any]) -> str:
+    """``; 3 byte-identical, 2 within tolerance (max |Δ| = 1)`` ('' for no verdicts)."""
+    if not verdicts:
+        return ""
+    same = sum(v.result == "identical" for v in verdicts.values())
+    near = len(verdicts) - same
+    if not near:
+        return f"; all {same} byte-identical to the manifest"
+    top = max(v.max_abs_diff for v in verdicts.values())
+    return (
+        f"; {same} byte-identical, {near} within tolerance of the manifest's fingerprints"
+        f" (max |Δ| = {top:g} grey levels on 16x9 block means)"
+    )

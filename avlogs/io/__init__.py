@@ -18,17 +18,16 @@ if TYPE_CHECKING:
     from avlogs.io.calibration import load_camera_yaml
     from avlogs.io.images import decode_image, encode_jpeg, encode_png
     from avlogs.io.manifest import (
-        AddReport,
         Manifest,
         ManifestEntry,
-        add_flights,
         file_sha256,
         load_manifest,
         manifest_root,
         resolve_entry_path,
         save_manifest,
-        verify_manifest,
     )
+    from avlogs.io.manifest_add import AddReport, add_flights
+    from avlogs.io.manifest_verify import verify_manifest
     from avlogs.io.poses import PoseTrack, match_pose
     from avlogs.io.reader import Flight, Frame, open_flight
     from avlogs.io.rosbag2 import make_rosbag2_folder

@@ -22,13 +22,12 @@ if TYPE_CHECKING:
     from avlogs.io.manifest import (
         Manifest,
         ManifestEntry,
-        Problem,
         file_sha256,
         load_manifest,
         manifest_root,
         save_manifest,
-        verify_manifest,
     )
+    from avlogs.io.manifest_verify import Problem, verify_manifest
     from avlogs.sim.camera import (
         look_at_rotation,
         mjcf_camera_attrs,

@@ -1,8 +1,11 @@
 """Generate every flight of a manifest, resumably, in one or several processes.
 
-A flight whose file already exists with the manifest's sha256 is skipped, so an
+A flight whose file already exists with the manifest's sha256 (or with the sha256 it
+was accepted with, within tolerance, in ``ROOT/data_check.json``) is skipped, so an
 interrupted run resumes where it stopped (files are written atomically, so a half file
-never sits under its real name). One task per flight on an executor (spawned processes,
+never sits under its real name). A regenerated flight meets the dataset contract
+(:mod:`avlogs.io.contract`): identical to the manifest's sha256, or within tolerance of
+its fingerprint, or it is refused. One task per flight on an executor (spawned processes,
 or Ray workers on a cluster), each building its own MuJoCo context; the bytes do not
 depend on the number of workers or the executor.
 """
@@ -11,13 +14,21 @@ from __future__ import annotations
 
 import sys
 import time
-from collections.abc import Callable
-from dataclasses import dataclass, replace
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import TextIO
 
 from avlogs.errors import ConfigError, SimError
 from avlogs.executor import Executor, make_executor
+from avlogs.io.contract import (
+    Verdict,
+    accepted_sha,
+    load_data_check,
+    recorded_verdicts,
+    save_data_check,
+)
+from avlogs.io.fingerprint import FlightFingerprint, compare_fingerprints, fingerprint_flight
 from avlogs.io.manifest import (
     Manifest,
     ManifestEntry,
@@ -38,12 +49,16 @@ class GenerationReport:
         generated: Ids of flights rendered in this run.
         skipped: Ids of flights already present with the right sha256.
         seconds: Wall time of the run (s).
+        verdicts: The contract each flight with a manifest sha256 met, by id.
+        fingerprints: Fingerprints of the flights generated without a manifest sha256.
     """
 
     manifest: Manifest
     generated: tuple[str, ...]
     skipped: tuple[str, ...]
     seconds: float
+    verdicts: dict[str, Verdict] = field(default_factory=dict)
+    fingerprints: dict[str, FlightFingerprint] = field(default_factory=dict)
 
 
 class Progress:
@@ -80,13 +95,17 @@ class Progress:
             self.stream.flush()
 
 
-def _render_one(job: tuple[ManifestEntry, str]) -> tuple[str, str]:
-    """Worker: render one entry to its path; return (id, sha256)."""
+def _render_one(
+    job: tuple[ManifestEntry, str],
+) -> tuple[str, str, FlightFingerprint | None]:
+    """Worker: render one entry to its path; return (id, sha256, fingerprint), the
+    fingerprint only when the file is not the manifest's (new, or another sha256)."""
     from avlogs.sim.flights import generate_flight
     from avlogs.sim.presets import spec_from_entry
 
     entry, path = job
-    return entry.flight_id, generate_flight(spec_from_entry(entry), path)
+    sha = generate_flight(spec_from_entry(entry), path)
+    return entry.flight_id, sha, None if sha == entry.sha256 else fingerprint_flight(path)
 
 
 def generate_dataset(
@@ -98,6 +117,7 @@ def generate_dataset(
     manifest_out: str | Path | None = None,
     strict_sha: bool = True,
     on_progress: Callable[[int], None] | None = None,
+    fingerprints: Mapping[str, FlightFingerprint] | None = None,
 ) -> GenerationReport:
     """Generate (or resume) every flight of ``manifest`` under ``root``.
 
@@ -109,15 +129,18 @@ def generate_dataset(
         progress: Show a progress bar on stderr.
         manifest_out: Where to save the manifest with checksums, after each flight
             (resumable); None saves nothing.
-        strict_sha: If an entry has a sha256 and the new file differs, raise (the
-            manifest's flights must reproduce exactly).
+        strict_sha: If an entry has a sha256 and the new file differs, raise unless its
+            content is within tolerance of its fingerprint in ``fingerprints``.
         on_progress: Extra callback with frames completed (tests).
+        fingerprints: The manifest's fingerprints (flight id → fingerprint); without
+            one, a flight must regenerate byte-identical.
 
     Returns:
         The report, with the completed manifest.
 
     Raises:
-        SimError: A regenerated flight does not match its manifest sha256.
+        SimError: A regenerated flight is neither identical to its manifest sha256 nor
+            within tolerance of its fingerprint.
         ConfigError: Bad worker count or an entry path outside ``root``.
     """
     from avlogs.sim.presets import spec_from_entry
@@ -134,24 +157,41 @@ def generate_dataset(
         spec_from_entry(e)
     base.mkdir(parents=True, exist_ok=True)
     shas: dict[str, str | None] = {e.flight_id: e.sha256 for e in entries}
+    prints = dict(fingerprints or {})
+    check = load_data_check(base)
+    known = recorded_verdicts(check)
+    verdicts: dict[str, Verdict] = {}
+    new_prints: dict[str, FlightFingerprint] = {}
     todo: list[tuple[ManifestEntry, str]] = []
     skipped: list[str] = []
     for e in entries:
         file = resolve_entry_path(base, e)
-        if e.sha256 is not None and file.is_file() and file_sha256(file) == e.sha256:
+        have = file_sha256(file) if e.sha256 is not None and file.is_file() else None
+        if have is not None and have == e.sha256:
             skipped.append(e.flight_id)
+            verdicts[e.flight_id] = Verdict(e.flight_id, "identical", have, have, 0.0)
+        elif (
+            have is not None
+            and e.sha256 is not None
+            and have == accepted_sha(check, e.flight_id, e.sha256)
+        ):
+            skipped.append(e.flight_id)
+            verdicts[e.flight_id] = known[e.flight_id]
         else:
             todo.append((e, str(file)))
     bar = Progress(sum(e.frames for e, _ in todo), enabled=progress)
 
-    def finished(fid: str, sha: str) -> None:
+    def finished(fid: str, sha: str, got: FlightFingerprint | None) -> None:
         want = shas[fid]
-        if strict_sha and want is not None and want != sha:
-            raise SimError(
-                f"Flight {fid} regenerated with sha256 {sha[:16]}…, the manifest says "
-                f"{want[:16]}…: the simulator or its libraries changed. Regenerate the "
-                "manifest with `avlogs simulate --preset …` or pin the versions."
-            )
+        if want is None:
+            if got is not None:
+                new_prints[fid] = got
+        elif want == sha:
+            verdicts[fid] = Verdict(fid, "identical", sha, want, 0.0)
+        elif strict_sha:
+            verdicts[fid] = _check_content(fid, sha, want, prints.get(fid), got)
+            save_data_check(base, verdicts)  # resumable: accepted files are not redone
+            return
         shas[fid] = sha
         if manifest_out is not None:
             save_manifest(_with_shas(manifest, shas), manifest_out)
@@ -159,16 +199,18 @@ def generate_dataset(
     generated: list[str] = []
     frames_of = {e.flight_id: e.frames for e in entries}
 
-    def done(_i: int, result: tuple[str, str]) -> None:
-        fid, sha = result
+    def done(_i: int, result: tuple[str, str, FlightFingerprint | None]) -> None:
+        fid, sha, got = result
         bar.advance(frames_of[fid], fid)
         if on_progress is not None:
             on_progress(frames_of[fid])
-        finished(fid, sha)
+        finished(fid, sha, got)
         generated.append(fid)
 
     executor.map(_render_one, todo, on_result=done)
     bar.close()
+    if verdicts:
+        save_data_check(base, {**_same_manifest(known, shas), **verdicts})
     order = {e.flight_id: i for i, e in enumerate(entries)}
     generated.sort(key=order.__getitem__)
     return GenerationReport(
@@ -176,7 +218,35 @@ def generate_dataset(
         generated=tuple(generated),
         skipped=tuple(skipped),
         seconds=time.perf_counter() - t0,
+        verdicts=verdicts,
+        fingerprints=new_prints,
     )
+
+
+def _same_manifest(known: dict[str, Verdict], shas: dict[str, str | None]) -> dict[str, Verdict]:
+    """Recorded verdicts of this manifest's flights with an unchanged manifest sha256."""
+    return {f: v for f, v in known.items() if f in shas and shas[f] == v.manifest_sha256}
+
+
+def _check_content(
+    fid: str,
+    sha: str,
+    want: str,
+    reference: FlightFingerprint | None,
+    got: FlightFingerprint | None,
+) -> Verdict:
+    """The contract for a flight that regenerated with another sha256, or SimError."""
+    head = f"Flight {fid} regenerated with sha256 {sha[:16]}…, the manifest says {want[:16]}…"
+    todo = (
+        "the simulator or its libraries changed. Regenerate the manifest with `avlogs"
+        " simulate --preset …` or install the lock file (`make venv`)."
+    )
+    if reference is None or got is None:
+        raise SimError(f"{head}, and the manifest has no fingerprint to check it by: {todo}")
+    result = compare_fingerprints(reference, got)
+    if not result.within:
+        raise SimError(f"{head} and is not within tolerance ({result.reason}): {todo}")
+    return Verdict(fid, "within_tolerance", sha, want, float(result.max_abs_diff or 0.0))
 
 
 def _with_shas(manifest: Manifest, shas: dict[str, str | None]) -> Manifest:
