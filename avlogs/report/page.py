@@ -12,6 +12,7 @@ import pandas as pd
 
 from avlogs.report.cells import Table, fmt_pct, points, starts_name, table_of
 from avlogs.report.provenance_tables import (
+    data_check_lines,
     environment_table,
     provenance_tables,
 )
@@ -38,8 +39,8 @@ class ReportPage:
     Optional sections are None (or empty) where the results cannot give them: ``rings``
     without start rings, ``moves`` and ``hurting`` without ``steps.parquet``,
     ``ablation`` with one training-data variant, ``seeds_note`` with one seed,
-    ``environment`` where no run recorded its environment, ``skipped`` where no grid was
-    skipped.
+    ``environment`` where no run recorded its environment, ``data_checks`` without a
+    regeneration check of the data, ``skipped`` where no grid was skipped.
     """
 
     title: str
@@ -71,6 +72,7 @@ class ReportPage:
     ablation: Table | None = None
     sweep_starts: str = ""
     environment: Table | None = None
+    data_checks: tuple[str, ...] = ()
     skipped: tuple[str, ...] = ()
 
 
@@ -89,8 +91,8 @@ def build_page(
         summary: What ``summary.json`` holds (title, threshold, class names, headline,
             verdicts per start distribution, comparisons with ``difference``,
             ``ci_low``, ``ci_high`` as fractions, rings, move effects, ablation,
-            skipped grids, provenance with environments); sections it lacks are left
-            out.
+            skipped grids, provenance with environments and data checks); sections it
+            lacks are left out.
         acc: The accuracy table of the main start distribution, one row per mode
             (fractions; NaN where not defined).
         per_class: Per mode, :func:`~avlogs.eval.metrics.classification_table` (rows
@@ -159,5 +161,6 @@ def build_page(
         ablation=ablation_table(summary.get("ablation")),
         sweep_starts=str(summary.get("sweep_starts") or ""),
         environment=environment_table(summary.get("provenance") or {}),
+        data_checks=data_check_lines(summary.get("provenance") or {}),
         skipped=skipped_lines(summary.get("skipped_flights")),
     )

@@ -1,12 +1,14 @@
 """Where the report's numbers come from: every results folder's recorded config, the
-environment its training run and its replays ran in.
+environment its training run and its replays ran in, and the dataset's regeneration check.
 
 An environment is what :func:`avlogs.io.environment.describe_environment` wrote into a
 run's ``config.json`` (key ``environment``); the report keeps the part that shapes
 results (CPU model, the count of CPU flags and its SIMD ones, Mesa, Python, platform,
 the packages' versions, the code-path variables set) and says where the training runs'
 and the replays' differ. Results of an earlier release recorded none: ``None``, shown as
-*not recorded*.
+*not recorded*. The regeneration check is ``data_check.json`` in the training run's data
+root, written by the pipeline when it regenerated the embedded flights; without it the
+report says nothing about it.
 """
 
 from __future__ import annotations
@@ -17,14 +19,17 @@ from pathlib import Path
 from typing import Any, Final
 
 from avlogs._version import __version__
+from avlogs.errors import AvlogsError
 from avlogs.report.order import order_starts
-from avlogs.report.sources import Source
+from avlogs.report.sources import Source, read_json
 
 __all__ = [
+    "DATA_CHECK_FILE",
     "SIMD_FLAGS",
     "build_provenance",
     "environment_differences",
     "environment_record",
+    "load_data_checks",
 ]
 
 #: CPU flags worth naming, of those the SIMD code paths of Mesa's llvmpipe, numpy,
@@ -42,6 +47,10 @@ SIMD_FLAGS: Final = (
     "asimd",
     "sve",
 )
+
+#: The regeneration check of a data root (``contract``, ``flights``, ``identical``,
+#: ``within_tolerance``, ``max_abs_diff``).
+DATA_CHECK_FILE: Final = "data_check.json"
 
 
 def environment_record(env: Any) -> dict[str, Any] | None:
@@ -116,11 +125,59 @@ def environment_differences(groups: Sequence[dict[str, Any]]) -> list[str] | Non
     return [k for k in keys if len({_key(f.get(k)) for f in flats}) > 1]
 
 
+def _data_root(run_config: dict[str, Any]) -> Path | None:
+    """The training run's data root: its ``data.root``, else its manifest's root."""
+    data = run_config.get("data")
+    if not isinstance(data, dict):
+        return None
+    if isinstance(data.get("root"), str) and data["root"]:
+        return Path(data["root"])
+    if not (isinstance(data.get("manifest"), str) and data["manifest"]):
+        return None
+    from avlogs.io import load_manifest, manifest_root
+
+    try:
+        path = Path(data["manifest"])
+        return manifest_root(path, load_manifest(path))
+    except (AvlogsError, OSError, ValueError):  # no manifest to read (or the embedded one)
+        return None
+
+
+def _data_check(path: Path) -> dict[str, Any] | None:
+    data = read_json(path)  # {} where absent or not JSON
+    try:
+        mad = data.get("max_abs_diff")
+        return {
+            "contract": str(data["contract"]),
+            "flights": int(data["flights"]),
+            "identical": int(data["identical"]),
+            "within_tolerance": int(data["within_tolerance"]),
+            "max_abs_diff": None if mad is None else float(mad),
+            "file": str(path),
+        }
+    except (KeyError, TypeError, ValueError):  # not the check's keys: nothing to say
+        return None
+
+
+def load_data_checks(sources: list[Source]) -> list[dict[str, Any]]:
+    """Return the regeneration checks (:data:`DATA_CHECK_FILE`) found in the data roots of
+    the sources' training runs, once each (none: an empty list)."""
+    found: dict[Path, dict[str, Any]] = {}
+    for s in sources:
+        root = _data_root(s.run_config)
+        if root is None or root / DATA_CHECK_FILE in found:
+            continue
+        check = _data_check(root / DATA_CHECK_FILE)
+        if check is not None:
+            found[root / DATA_CHECK_FILE] = check
+    return list(found.values())
+
+
 def build_provenance(
     sources: list[Source], command: Sequence[str] | None, created: str
 ) -> dict[str, Any]:
-    """Where the report's numbers come from: every results folder's recorded config, and
-    the environments of the training runs and the replays."""
+    """Where the report's numbers come from: every results folder's recorded config, the
+    environments of the training runs and the replays, and the data roots' checks."""
     folders: list[dict[str, Any]] = []
     for s in sources:
         data = s.run_config.get("data", {}) if isinstance(s.run_config.get("data"), dict) else {}
@@ -151,5 +208,6 @@ def build_provenance(
         "manifests": [{"manifest": m, "manifest_sha256": h} for m, h in sorted(manifests, key=str)],
         "environments": groups,
         "environment_differences": environment_differences(groups),
+        "data_checks": load_data_checks(sources),
         "results": folders,
     }

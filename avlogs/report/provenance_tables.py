@@ -1,5 +1,6 @@
 """Format the provenance for the page: the line at the top, and the tables at the end of
-what made the report, of each results folder and of the environments they ran in."""
+what made the report, of each results folder and of the environments they ran in; the
+line on the regenerated embedded data."""
 
 from __future__ import annotations
 
@@ -9,7 +10,7 @@ from typing import Any, Final
 
 from avlogs.report.cells import Table, command_text, unique
 
-__all__ = ["environment_note", "environment_table", "provenance_tables"]
+__all__ = ["data_check_lines", "environment_note", "environment_table", "provenance_tables"]
 
 #: What the environment's fields are called on the page (a package by its name).
 _FIELD_NAMES: Final = {
@@ -170,3 +171,18 @@ def environment_table(prov: Mapping[str, Any]) -> Table | None:
         ("environment", *header),
         tuple((name, *(c[i] for c in columns)) for i, name in enumerate(names)),
     )
+
+
+def data_check_lines(prov: Mapping[str, Any]) -> tuple[str, ...]:
+    """One line per regeneration check of the data: how many flights came out
+    byte-identical, how many within tolerance, and the contract that held."""
+    lines = []
+    for c in prov.get("data_checks") or ():
+        mad = c["max_abs_diff"]
+        spread = "" if mad is None else f" (max |Δ| = {mad:g})"
+        lines.append(
+            f"Embedded data: {c['flights']} flights regenerated, {c['identical']}"
+            f" byte-identical, {c['within_tolerance']} within tolerance{spread};"
+            f" contract: {c['contract']}."
+        )
+    return tuple(lines)

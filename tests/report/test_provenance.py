@@ -1,6 +1,6 @@
 """The report's account of where its numbers come from: the environment the training run
-and the replays ran in (and that they differ), and the grids a replay skipped; results
-without them still report, saying so."""
+and the replays ran in (and that they differ), the grids a replay skipped, and the check
+of the regenerated embedded data; results without them still report, saying so."""
 
 from __future__ import annotations
 
@@ -9,8 +9,12 @@ import shutil
 from pathlib import Path
 from typing import Any
 
+import pytest
+
+from avlogs.io import Manifest, save_manifest
 from avlogs.replay.results import load_results, save_results
 from avlogs.report import build_report
+from avlogs.report.provenance import DATA_CHECK_FILE
 from tests.report.conftest import machine_environment, write_run, write_run_config
 from tests.report.test_build import parse_strict, reject_constant, texts
 
@@ -110,9 +114,9 @@ def test_environment_not_recorded(make_results, tmp_path: Path):
     summary, md, _ = build([make_results(legacy=True)], tmp_path / "rep")
     prov = summary["provenance"]
     assert [g["environment"] for g in prov["environments"]] == [None]
-    assert prov["environment_differences"] is None
+    assert prov["environment_differences"] is None and prov["data_checks"] == []
     assert "| environment | not recorded |" in md
-    assert "| CPU model |" not in md
+    assert "| CPU model |" not in md and "Embedded data" not in md
 
 
 def test_environment_of_one_side_only(make_results, tmp_path: Path):
@@ -164,3 +168,68 @@ def test_skipped_grids_of_real_replays(replayed: Path, tmp_path: Path):
     replays = [r for r in summary["headline"] if r["mode"] != "offline"]
     assert replays and all(r["flights"] == 1 for r in replays)
     assert md_row(md, "CPU model").startswith("| CPU model | not recorded | ")
+
+
+def data_check(**changes: Any) -> dict[str, Any]:
+    check = {
+        "contract": "within tolerance",
+        "flights": 480,
+        "identical": 470,
+        "within_tolerance": 10,
+        "max_abs_diff": 1.0,
+    }
+    return check | changes
+
+
+@pytest.mark.parametrize(
+    ("check", "line"),
+    [
+        (
+            data_check(),
+            "Embedded data: 480 flights regenerated, 470 byte-identical, 10 within tolerance"
+            " (max |Δ| = 1); contract: within tolerance.",
+        ),
+        (
+            data_check(contract="identical", identical=480, within_tolerance=0, max_abs_diff=None),
+            "Embedded data: 480 flights regenerated, 480 byte-identical, 0 within tolerance;"
+            " contract: identical.",
+        ),
+    ],
+)
+def test_data_check_line(make_results, tmp_path: Path, check: dict[str, Any], line: str):
+    root = tmp_path / "data"
+    root.mkdir()
+    (root / DATA_CHECK_FILE).write_text(json.dumps(check))
+    run = write_run_config(write_run(tmp_path / "run", ("pen", "mug")), root=root)
+    summary, md, html = build([make_results(run=run)], tmp_path / "rep")
+    (found,) = summary["provenance"]["data_checks"]
+    assert found == check | {"file": str(root / DATA_CHECK_FILE)}
+    assert md.count(line) == 1
+    assert md.index(line) < md.index("## Headline")
+    assert line in html
+
+
+def test_data_check_found_through_the_manifest(make_results, tmp_path: Path):
+    """A run that names only its manifest: the check is beside the manifest's data root."""
+    manifest = save_manifest(Manifest(entries=(), root="flights"), tmp_path / "m" / "man.yaml")
+    (tmp_path / "m" / "flights").mkdir()
+    (tmp_path / "m" / "flights" / DATA_CHECK_FILE).write_text(json.dumps(data_check()))
+    run = write_run_config(write_run(tmp_path / "run", ("pen", "mug")), manifest=manifest)
+    _, md, _ = build([make_results(run=run)], tmp_path / "rep")
+    assert "Embedded data: 480 flights regenerated" in md
+
+
+@pytest.mark.parametrize(
+    "content",
+    [None, "{not json", json.dumps([1, 2]), json.dumps(data_check(flights="many"))],
+    ids=["absent", "not-json", "not-an-object", "bad-count"],
+)
+def test_no_data_check_line_without_a_good_file(make_results, tmp_path: Path, content: Any):
+    root = tmp_path / "data"
+    root.mkdir()
+    if content is not None:
+        (root / DATA_CHECK_FILE).write_text(content)
+    run = write_run_config(write_run(tmp_path / "run", ("pen", "mug")), root=root)
+    summary, md, _ = build([make_results(run=run)], tmp_path / "rep")
+    assert summary["provenance"]["data_checks"] == []
+    assert "Embedded data" not in md
