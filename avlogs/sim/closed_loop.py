@@ -16,7 +16,7 @@ import numpy as np
 
 from avlogs.sim.camera import pose_from_rotation
 from avlogs.sim.flight_config import FlightSpec
-from avlogs.sim.flights import Sensor
+from avlogs.sim.flights import SENSOR_SALT, Sensor
 from avlogs.sim.objects import build_instance
 from avlogs.sim.render import SceneRenderer
 from avlogs.sim.scene import build_scene
@@ -24,9 +24,9 @@ from avlogs.types import CameraModel, GridSpec
 
 __all__ = ["ViewRenderer"]
 
-#: Salt of the per-view sensor-noise seed; the generator's sensor seed salt.
+#: Salt of the per-view sensor-noise seed (the sensor itself is the generator's,
+#: drawn from :data:`~avlogs.sim.flights.SENSOR_SALT`).
 _VIEW_SALT: Final = 0xC105ED
-_SENSOR_SALT: Final = 0xF11647
 #: Positions are keyed to a micro-cell for the noise seed.
 _KEY_SCALE: Final = 1_000_000
 _KEY_OFFSET: Final = 1 << 40
@@ -47,7 +47,7 @@ class ViewRenderer:
         self.spec = spec
         self.grid = grid
         # The generator's sensor: JPEG quality and noise level drawn as when simulated.
-        self.sensor = Sensor(camera, spec.capture, np.random.default_rng([spec.seed, _SENSOR_SALT]))
+        self.sensor = Sensor(camera, spec.capture, np.random.default_rng([spec.seed, SENSOR_SALT]))
         self.renderer = SceneRenderer(scene, camera)
         g = grid
         self.rotation = np.stack([g.u_axis, g.v_axis, np.cross(g.u_axis, g.v_axis)], axis=1)

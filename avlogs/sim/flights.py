@@ -17,7 +17,7 @@ from concurrent.futures import Future, ThreadPoolExecutor
 from dataclasses import replace
 from functools import lru_cache, partial
 from pathlib import Path
-from typing import Any
+from typing import Any, Final
 
 import cv2
 import numpy as np
@@ -47,7 +47,11 @@ from avlogs.types import (
     Pose,
 )
 
-__all__ = ["build_grid_spec", "generate_flight"]
+__all__ = ["SENSOR_SALT", "build_grid_spec", "generate_flight"]
+
+#: Salt of a flight's sensor seed ``[spec.seed, SENSOR_SALT]``: its JPEG quality, noise
+#: level and noise draws (the closed loop's renderer rebuilds the same sensor from it).
+SENSOR_SALT: Final = 0xF11647
 
 
 def build_grid_spec(scene: Scene, config: GridScanConfig, camera: CameraModel) -> GridSpec:
@@ -303,7 +307,7 @@ def generate_flight(
     """
     instance = build_instance(spec.label, spec.instance_index, spec.instance_seed)
     scene = build_scene(instance, spec.seed, camera, spec.scene)
-    rng = np.random.default_rng([spec.seed, 0xF11647])
+    rng = np.random.default_rng([spec.seed, SENSOR_SALT])
     sensor = Sensor(camera, spec.capture, rng)
     grid = build_grid_spec(scene, spec.grid, camera) if spec.grid is not None else None
     extra = {

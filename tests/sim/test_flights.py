@@ -184,3 +184,18 @@ def test_ctrl_c_while_rendering_leaves_nothing(tmp_path: Path) -> None:
     seen: list[int] = []
     digest = generate_flight(_small_grid(), path, on_frame=seen.append)
     assert seen == list(range(1, 16)) and digest == file_sha256(path)
+
+
+def test_the_sensor_seed_salt_is_written_once() -> None:
+    """The generator and the closed loop's renderer draw the sensor from one salt (one
+    constant, imported), so they cannot drift apart."""
+    import re
+
+    from avlogs.sim import closed_loop, flights
+
+    folder = Path(flights.__file__).parent
+    literal = re.compile(r"0x[fF]11647\b")
+    where = [p.name for p in sorted(folder.glob("*.py")) if literal.search(p.read_text())]
+    assert where == ["flights.py"]
+    assert len(literal.findall((folder / "flights.py").read_text())) == 1
+    assert closed_loop.SENSOR_SALT == flights.SENSOR_SALT == 0xF11647
