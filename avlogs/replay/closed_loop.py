@@ -30,6 +30,7 @@ from avlogs.errors import ReplayError
 from avlogs.io import Flight
 from avlogs.replay.controllers import Move
 from avlogs.replay.engine import Episode, Landing, OffGridRule, run_episode
+from avlogs.replay.lattice import snap_cells
 from avlogs.replay.views import ViewPerceiver, ViewPerception
 from avlogs.types import CameraModel, GridSpec
 
@@ -42,8 +43,6 @@ Cell = tuple[int, int]
 
 #: Places closer than this (in logged cells) are the same place.
 _PLACE_RESOLUTION: Final = 1e-6
-#: Per-step cell fractions are snapped to this many decimals (float noise in fx·s/Z).
-_SNAP_DECIMALS: Final = 12
 #: Salt of the actuation-noise seed of an episode.
 _NOISE_SALT: Final = 0x401CE
 
@@ -126,8 +125,8 @@ class FlownLattice:
         if move.is_zero:
             return Landing(cell, (0, 0), zero=True)
         sx, sy = self.cell_px
-        fx = round(step_px / sx, _SNAP_DECIMALS)  # logged cells per image step
-        fy = round(step_px / sy, _SNAP_DECIMALS)
+        fx = snap_cells(step_px / sx)  # logged cells per image step, snapped as a replay's
+        fy = snap_cells(step_px / sy)
         x0, y0 = self.plane.coordinates(cell)
         x, y = x0 + move.steps_x * fx, y0 + move.steps_y * fy
         if self.noise_px > 0:

@@ -111,3 +111,24 @@ def test_closed_loop_needs_a_flight_spec(paper_lattice):
 def test_bad_engine_settings(kwargs, match):
     with pytest.raises(ReplayError, match=match):
         ReplayConfig(**kwargs)
+
+
+def test_closed_loop_snaps_steps_as_the_replay_does(paper_lattice):
+    """The one snap of :mod:`avlogs.replay.lattice` (1e-12 cells): a cell shift with float
+    noise flies a whole cell per step; a genuine 1e-10 short of it stays short."""
+    from avlogs.replay.closed_loop import FlightPlane, FlownLattice
+    from avlogs.replay.controllers import Move
+    from avlogs.replay.lattice import snap_cells
+
+    path, _spec = paper_lattice
+    meta = open_flight(path).meta
+    assert meta is not None and meta.grid is not None
+    for scale, expected in ((1.0, 1.0), (1.0 / (1.0 - 1e-10), 1.0 - 1e-10)):
+        camera = replace(SQUARE, fx_px=SQUARE.fx_px * scale)
+        lattice = FlownLattice(FlightPlane(meta.grid, camera), 0.0, np.random.default_rng(0))
+        landing = lattice.land(lattice.start((0, 0)), Move(1, 0), 10.0, "clamp")
+        assert landing.cell is not None
+        x, _y = lattice.plane.coordinates(landing.cell)
+        assert x == snap_cells(10.0 / lattice.cell_px[0])
+        assert x == pytest.approx(expected, abs=1e-15)
+    assert lattice.cell_px[0] != 10.0  # the second case is not a whole cell per step

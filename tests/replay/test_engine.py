@@ -487,3 +487,12 @@ def test_active_config_refuses_bad_fields(fields, match):
 
     with pytest.raises(ReplayError, match=match):
         ActiveConfig(**fields)
+
+
+def test_moves_snap_to_a_trillionth_of_a_cell_not_more() -> None:
+    """Float noise in the cell shift is a few ulps (1e-16 of a move's cells), so a move
+    snaps to 1e-12 cells: 1e-14 short of half a cell is half a cell (rounded away), a
+    genuine 1e-10 short is short of it."""
+    assert cells_of_move(1, 0.5 - 1e-14, 1.0) == 1
+    assert cells_of_move(1, 0.5 - 1e-10, 1.0) == 0
+    assert cells_of_move(-1, 0.5 - 1e-10, 1.0) == 0
