@@ -20,11 +20,11 @@ from typing import Any, Final
 
 from avlogs._version import __version__
 from avlogs.errors import AvlogsError
+from avlogs.io.contract import CHECK_FILE, load_data_check
 from avlogs.report.order import order_starts
-from avlogs.report.sources import Source, read_json
+from avlogs.report.sources import Source
 
 __all__ = [
-    "DATA_CHECK_FILE",
     "SIMD_FLAGS",
     "build_provenance",
     "environment_differences",
@@ -47,10 +47,6 @@ SIMD_FLAGS: Final = (
     "asimd",
     "sve",
 )
-
-#: The regeneration check of a data root (``contract``, ``flights``, ``identical``,
-#: ``within_tolerance``, ``max_abs_diff``).
-DATA_CHECK_FILE: Final = "data_check.json"
 
 
 def environment_record(env: Any) -> dict[str, Any] | None:
@@ -143,8 +139,8 @@ def _data_root(run_config: dict[str, Any]) -> Path | None:
         return None
 
 
-def _data_check(path: Path) -> dict[str, Any] | None:
-    data = read_json(path)  # {} where absent or not JSON
+def _data_check(root: Path) -> dict[str, Any] | None:
+    data = load_data_check(root)  # without the counts where absent or unreadable
     try:
         mad = data.get("max_abs_diff")
         return {
@@ -153,23 +149,23 @@ def _data_check(path: Path) -> dict[str, Any] | None:
             "identical": int(data["identical"]),
             "within_tolerance": int(data["within_tolerance"]),
             "max_abs_diff": None if mad is None else float(mad),
-            "file": str(path),
+            "file": str(root / CHECK_FILE),
         }
     except (KeyError, TypeError, ValueError):  # not the check's keys: nothing to say
         return None
 
 
 def load_data_checks(sources: list[Source]) -> list[dict[str, Any]]:
-    """Return the regeneration checks (:data:`DATA_CHECK_FILE`) found in the data roots of
-    the sources' training runs, once each (none: an empty list)."""
+    """Return the regeneration checks (:data:`avlogs.io.contract.CHECK_FILE`) found in the
+    data roots of the sources' training runs, once each (none: an empty list)."""
     found: dict[Path, dict[str, Any]] = {}
     for s in sources:
         root = _data_root(s.run_config)
-        if root is None or root / DATA_CHECK_FILE in found:
+        if root is None or root in found:
             continue
-        check = _data_check(root / DATA_CHECK_FILE)
+        check = _data_check(root)
         if check is not None:
-            found[root / DATA_CHECK_FILE] = check
+            found[root] = check
     return list(found.values())
 
 

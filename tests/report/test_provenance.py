@@ -12,9 +12,9 @@ from typing import Any
 import pytest
 
 from avlogs.io import Manifest, save_manifest
+from avlogs.io.contract import CHECK_FILE, CONTRACT, Verdict, save_data_check
 from avlogs.replay.results import load_results, save_results
 from avlogs.report import build_report
-from avlogs.report.provenance import DATA_CHECK_FILE
 from tests.report.conftest import machine_environment, write_run, write_run_config
 from tests.report.test_build import parse_strict, reject_constant, texts
 
@@ -170,65 +170,68 @@ def test_skipped_grids_of_real_replays(replayed: Path, tmp_path: Path):
     assert md_row(md, "CPU model").startswith("| CPU model | not recorded | ")
 
 
-def data_check(**changes: Any) -> dict[str, Any]:
-    check = {
-        "contract": "within tolerance",
-        "flights": 480,
-        "identical": 470,
-        "within_tolerance": 10,
-        "max_abs_diff": 1.0,
+def write_check(root: Path, within: dict[str, float]) -> Path:
+    """Write ``root``'s data check as the pipeline does: two flights regenerated
+    identical, and those of ``within`` within tolerance with their largest |Δ|."""
+    verdicts = {
+        fid: Verdict(fid, "identical", "ab" * 32, "ab" * 32, 0.0) for fid in ("mug-00", "pen-00")
+    } | {
+        fid: Verdict(fid, "within_tolerance", "cd" * 32, "ab" * 32, mad)
+        for fid, mad in within.items()
     }
-    return check | changes
+    return save_data_check(root, verdicts)
 
 
 @pytest.mark.parametrize(
-    ("check", "line"),
+    ("within", "spread"),
     [
-        (
-            data_check(),
-            "Embedded data: 480 flights regenerated, 470 byte-identical, 10 within tolerance"
-            " (max |Δ| = 1); contract: within tolerance.",
-        ),
-        (
-            data_check(contract="identical", identical=480, within_tolerance=0, max_abs_diff=None),
-            "Embedded data: 480 flights regenerated, 480 byte-identical, 0 within tolerance;"
-            " contract: identical.",
-        ),
+        ({"mug-01": 1.0, "pen-01": 0.5}, "2 within tolerance (max |Δ| = 1)"),
+        ({}, "0 within tolerance (max |Δ| = 0)"),
     ],
+    ids=["within-tolerance", "identical"],
 )
-def test_data_check_line(make_results, tmp_path: Path, check: dict[str, Any], line: str):
+def test_data_check_line(make_results, tmp_path: Path, within: dict[str, float], spread: str):
     root = tmp_path / "data"
-    root.mkdir()
-    (root / DATA_CHECK_FILE).write_text(json.dumps(check))
+    write_check(root, within)
     run = write_run_config(write_run(tmp_path / "run", ("pen", "mug")), root=root)
     summary, md, html = build([make_results(run=run)], tmp_path / "rep")
     (found,) = summary["provenance"]["data_checks"]
-    assert found == check | {"file": str(root / DATA_CHECK_FILE)}
+    assert found == {
+        "contract": CONTRACT,
+        "flights": 2 + len(within),
+        "identical": 2,
+        "within_tolerance": len(within),
+        "max_abs_diff": max(within.values(), default=0.0),
+        "file": str(root / CHECK_FILE),
+    }
+    line = (
+        f"Embedded data: {2 + len(within)} flights regenerated, 2 byte-identical, {spread};"
+        f" contract: {CONTRACT}."
+    )
     assert md.count(line) == 1
-    assert md.index(line) < md.index("## Headline")
+    assert md.index(line) < md.index("## Headline")  # at the top
     assert line in html
 
 
 def test_data_check_found_through_the_manifest(make_results, tmp_path: Path):
-    """A run that names only its manifest: the check is beside the manifest's data root."""
+    """A run that names only its manifest: the check is in the manifest's data root."""
     manifest = save_manifest(Manifest(entries=(), root="flights"), tmp_path / "m" / "man.yaml")
-    (tmp_path / "m" / "flights").mkdir()
-    (tmp_path / "m" / "flights" / DATA_CHECK_FILE).write_text(json.dumps(data_check()))
+    write_check(tmp_path / "m" / "flights", {"mug-01": 2.0})
     run = write_run_config(write_run(tmp_path / "run", ("pen", "mug")), manifest=manifest)
     _, md, _ = build([make_results(run=run)], tmp_path / "rep")
-    assert "Embedded data: 480 flights regenerated" in md
+    assert "Embedded data: 3 flights regenerated, 2 byte-identical, 1 within tolerance" in md
 
 
 @pytest.mark.parametrize(
     "content",
-    [None, "{not json", json.dumps([1, 2]), json.dumps(data_check(flights="many"))],
-    ids=["absent", "not-json", "not-an-object", "bad-count"],
+    [None, "{not json", json.dumps([1, 2]), json.dumps({"contract": CONTRACT, "entries": {}})],
+    ids=["absent", "not-json", "not-an-object", "no-counts"],
 )
 def test_no_data_check_line_without_a_good_file(make_results, tmp_path: Path, content: Any):
     root = tmp_path / "data"
     root.mkdir()
     if content is not None:
-        (root / DATA_CHECK_FILE).write_text(content)
+        (root / CHECK_FILE).write_text(content)
     run = write_run_config(write_run(tmp_path / "run", ("pen", "mug")), root=root)
     summary, md, _ = build([make_results(run=run)], tmp_path / "rep")
     assert summary["provenance"]["data_checks"] == []
