@@ -13,7 +13,7 @@ from __future__ import annotations
 import argparse
 import contextlib
 import sys
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from avlogs.cli._common import (
     add_executor_flags,
@@ -31,6 +31,9 @@ from avlogs.cli._common import (
 )
 from avlogs.io.jsonutil import dumps_strict
 from avlogs.replay.modes import MODES
+
+if TYPE_CHECKING:
+    from avlogs.replay.starts import StartSpec
 
 
 def add_parser(sub: Any) -> None:
@@ -143,8 +146,9 @@ def add_parser(sub: Any) -> None:
         default="uniform",
         metavar="DIST",
         help="where episodes start: uniform (any recorded cell), near (the whole object in"
-        " frame, from the simulator's ground-truth masks: the paper's protocol) or"
-        " ring:R1-R2 (R1 to R2 px off the grid centre in the larger axis)",
+        " every frame of the cell, from the simulator's ground-truth masks: the paper's"
+        " protocol; a grid with no such cell is skipped and named) or ring:R1-R2 (R1 to R2"
+        " px off the grid centre in the larger axis)",
     )
     p.add_argument(
         "--start-max-px",
@@ -217,13 +221,14 @@ def _controller(text: str) -> Any:
         raise argparse.ArgumentTypeError(str(err)) from err
 
 
-def _starts(text: str) -> str:
-    """argparse type of ``--starts``: the distribution, normalised (``ring:0-120``)."""
+def _starts(text: str) -> StartSpec:
+    """argparse type of ``--starts``: the distribution, parsed once into its
+    :class:`~avlogs.replay.starts.StartSpec` (``str()`` of it is the normal form)."""
     from avlogs.errors import AvlogsError
     from avlogs.replay.starts import parse_starts
 
     try:
-        return str(parse_starts(text))
+        return parse_starts(text)
     except AvlogsError as err:
         raise argparse.ArgumentTypeError(str(err).removeprefix("--starts ")) from err
 

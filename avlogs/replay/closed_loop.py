@@ -207,18 +207,11 @@ def fly_grid(
         A :class:`~avlogs.replay.run.GridReplay` whose rows have engine ``closed-loop``.
 
     Raises:
+        NoNearCellError: ``near`` starts and no cell of the grid is near.
         ReplayError: No flight spec (the scene cannot be rebuilt), or no camera model.
     """
-    from avlogs.replay.run import (
-        GridReplay,
-        episode_row,
-        episode_seed,
-        make_controller,
-        open_grid,
-        start_cells,
-        start_facts,
-    )
-    from avlogs.replay.starts import object_views
+    from avlogs.replay.run import GridReplay, episode_row, episode_seed, make_controller, open_grid
+    from avlogs.replay.starts import object_views, start_cells, start_facts
 
     if spec is None:
         raise ReplayError(
@@ -226,13 +219,13 @@ def fly_grid(
             " scene from (closed loop needs a simulated grid scan of a manifest)."
         )
     index, true_idx, camera, perceiver = open_grid(flight, perceiver, config.tolerance)
-    plane = FlightPlane(index.grid, camera)
-    views = RenderedViews(plane, spec, perceiver)
     centre = (camera.cx_px, camera.cy_px)
     seq = episode_seed(config.seed, index.flight_id)
     truth = object_views(flight, index)
     focal = (camera.fx_px, camera.fy_px)
     starts = start_cells(index, config, focal, np.random.default_rng(seq), truth)
+    plane = FlightPlane(index.grid, camera)
+    views = RenderedViews(plane, spec, perceiver)  # after the starts: a skip opens no GL
     cell_px = (index.grid.cell_shift_px(focal[0]), index.grid.cell_shift_px(focal[1]))
     controller = make_controller(config)
     rows: list[dict[str, Any]] = []

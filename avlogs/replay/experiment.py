@@ -3,8 +3,9 @@
 :func:`run_experiment` is what ``avlogs replay`` does: it loads the trained run's
 perceiver, builds every grid's perception cache once (one task per grid on the
 executor), replays each mode at each threshold (plus the active-only sweep), writes
-``results.parquet`` and ``config.json`` (everything needed to reproduce) and, when
-asked, saves some episodes as flight logs under ``OUT/episodes/``.
+``results.parquet`` and ``config.json`` (everything needed to reproduce, and the grids
+the start distribution skipped) and, when asked, saves some episodes as flight logs
+under ``OUT/episodes/``.
 """
 
 from __future__ import annotations
@@ -13,7 +14,7 @@ import hashlib
 import os
 import shutil
 from collections.abc import Callable, Sequence
-from dataclasses import asdict, dataclass, field, replace
+from dataclasses import dataclass, field, replace
 from datetime import UTC, datetime
 from pathlib import Path
 from typing import Any
@@ -194,11 +195,13 @@ def run_experiment(
         workers: Processes (a local pool) or an executor, for the cache build (cached
             replays are look-ups and run here; uncached ones use it too).
         threads: torch threads of this process.
-        progress: Called with one line per stage and grid.
+        progress: Called with one line per stage and grid, and once per skipped grid
+            (``skipped FLIGHT: why``; ``config.json``'s ``skipped_flights`` holds them).
         command: The command line, recorded in ``config.json`` (provenance).
 
     Raises:
-        ConfigError, ModelError, ReplayError: Bad settings, run or flights.
+        ConfigError, ModelError, ReplayError: Bad settings, run or flights (every grid
+            skipped among them).
     """
     set_torch_threads(threads)
     say = progress or (lambda _text: None)
@@ -235,6 +238,7 @@ def run_experiment(
     tables: list[pd.DataFrame] = []
     steps: list[dict[str, Any]] = []
     grids_by_mode: dict[str, list[GridReplay]] = {}
+    skipped: dict[str, str] = {}  # flight id → why (the same grids for every mode)
     configs = experiment.runs()
     for cfg in configs:
         say(f"replay: {cfg.mode} at threshold {cfg.episode.threshold} on {len(paths)} grids")
@@ -249,6 +253,10 @@ def run_experiment(
             keep_views=experiment.save_episodes,
         )
         tables.append(table)
+        for g in grids:
+            if g.skipped and g.flight_id not in skipped:
+                skipped[g.flight_id] = g.skipped
+                say(f"skipped {g.flight_id}: {g.skipped}")
         if cfg.engine == "replay":
             steps += step_rows(table, grids, perceiver.class_names, train_seed, variant)
         if experiment.save_episodes and cfg.mode not in grids_by_mode:
@@ -266,7 +274,8 @@ def run_experiment(
         "manifest_sha256": None if used_manifest is None else _sha256(used_manifest),
         "train_seed": train_seed,
         "variant": variant,
-        "starts": base.starts,
+        "starts": str(base.starts),
+        "skipped_flights": [{"flight": f, "reason": why} for f, why in skipped.items()],
         "run": str(run_dir),
         "checkpoint": checkpoint,
         "model_key": perceiver.model_key,
@@ -280,7 +289,7 @@ def run_experiment(
         "modes": list(experiment.modes),
         "thresholds": list(experiment.thresholds),
         "sweep": [t for t in experiment.sweep if t not in experiment.thresholds],
-        "replay": [asdict(c) for c in configs],
+        "replay": [c.to_dict() for c in configs],
     }
     replayed = base.engine == "replay"
     step_table = pd.DataFrame(steps, columns=list(STEP_COLUMNS)) if replayed else None

@@ -37,11 +37,12 @@ from avlogs.replay.index import Cell, ViewIndex, load_or_build_view_index
 from avlogs.replay.modes import MODES, Mode
 from avlogs.replay.plugins import check_spec, load_controller
 from avlogs.replay.starts import (
-    ObjectViews,
-    candidate_cells,
+    NoNearCellError,
+    StartSpec,
     object_views,
     parse_starts,
-    ring_label,
+    start_cells,
+    start_facts,
 )
 from avlogs.replay.views import (
     CachedViews,
@@ -126,9 +127,10 @@ class ReplayConfig:
         episodes_per_grid: Episodes started on each grid.
         seed: Seed of start cells and random moves.
         starts: The start distribution (:mod:`avlogs.replay.starts`): ``uniform`` (every
-            recorded cell), ``near`` (the whole object in frame, from ground-truth
-            masks) or ``ring:R1-R2`` (image offset from the centre between R1 and R2 px
-            in the larger axis). Start cells are drawn uniformly from it.
+            recorded cell), ``near`` (the whole object in every frame of the cell, from
+            ground-truth masks) or ``ring:R1-R2`` (image offset from the centre between
+            R1 and R2 px in the larger axis); a :class:`~avlogs.replay.starts.StartSpec`,
+            or its text, parsed once here. Start cells are drawn uniformly from it.
         start_max_px: Also keep only cells whose image offset from the centre cell is at
             most this in both axes (``None``: no limit).
         cache: Use the per-view perception cache (results are identical without).
@@ -148,7 +150,7 @@ class ReplayConfig:
     controller: str | None = None
     episodes_per_grid: int = 50
     seed: int = 0
-    starts: str = "uniform"
+    starts: StartSpec | str = "uniform"
     start_max_px: float | None = None
     cache: bool = True
     tolerance: float = 0.3
@@ -186,66 +188,24 @@ class ReplayConfig:
                 )
         if self.episodes_per_grid < 1:
             raise ReplayError(f"episodes_per_grid must be >= 1, got {self.episodes_per_grid}.")
-        parse_starts(self.starts)  # refuses anything but uniform, near, ring:R1-R2
+        # Parsed once (refuses anything but uniform, near, ring:R1-R2); a spec stays.
+        object.__setattr__(self, "starts", parse_starts(self.starts))
         if self.start_max_px is not None and self.start_max_px < 0:
             raise ReplayError(f"start_max_px must be >= 0, got {self.start_max_px}.")
 
+    @property
+    def start_spec(self) -> StartSpec:
+        """``starts`` as the spec it always is after ``__post_init__``."""
+        return parse_starts(self.starts)  # the spec itself: nothing is parsed again
+
     def to_dict(self) -> dict[str, Any]:
-        return asdict(self)
+        """JSON-ready; ``starts`` in its text form (``ring:0-120``)."""
+        return asdict(self) | {"starts": str(self.starts)}
 
 
 def episode_seed(seed: int, flight_id: str) -> list[int]:
     """The seed sequence of one grid's episodes (independent of workers and order)."""
     return [seed, zlib.crc32(flight_id.encode())]
-
-
-def start_cells(
-    index: ViewIndex,
-    config: ReplayConfig,
-    focal_px: tuple[float, float] | float,
-    rng: np.random.Generator,
-    truth: ObjectViews | None = None,
-) -> list[Cell]:
-    """Draw ``episodes_per_grid`` start cells from ``config.starts`` (with replacement
-    when there are fewer candidates).
-
-    Args:
-        truth: The grid's :func:`~avlogs.replay.starts.object_views` (``near`` needs it).
-
-    Raises:
-        ReplayError: No recorded cell fits the start distribution (or ``near`` on a grid
-            without ground-truth masks).
-    """
-    fx, fy = (focal_px, focal_px) if isinstance(focal_px, int | float) else focal_px
-    px, py = index.grid.cell_shift_px(fx), index.grid.cell_shift_px(fy)
-    lim = config.start_max_px
-    pool = [
-        c for c in index.cells if lim is None or (abs(c[0]) * px <= lim and abs(c[1]) * py <= lim)
-    ]
-    cand = candidate_cells(index, parse_starts(config.starts), (px, py), truth, pool)
-    if not cand:
-        within = f" within {lim} px of the centre" if lim is not None else ""
-        raise ReplayError(
-            f"No recorded start cell of {index.flight_id} fits --starts {config.starts}{within};"
-            f" the grid has {len(index.cells)} recorded cells, {px:.1f} x {py:.1f} px apart."
-        )
-    n = config.episodes_per_grid
-    picks = rng.choice(len(cand), size=n, replace=n > len(cand))
-    starts = [cand[int(i)] for i in picks]
-    return starts if config.only_first is None else starts[: config.only_first]
-
-
-def start_facts(
-    start: Cell, cell_px: tuple[float, float], truth: ObjectViews | None
-) -> dict[str, Any]:
-    """The results-table columns that say where an episode started."""
-    x, y = start[0] * cell_px[0], start[1] * cell_px[1]
-    return {
-        "start_x_px": x,
-        "start_y_px": y,
-        "start_ring": ring_label(x, y),
-        "start_share": math.nan if truth is None else float(truth.share.get(start, 0.0)),
-    }
 
 
 def make_controller(
@@ -284,12 +244,14 @@ class GridReplay:
 
     ``views`` holds, for a closed-loop flight, the rendered views of its first episodes
     (view id → JPEG and position in logged-cell coordinates), to save them as logs.
+    ``skipped`` says why a grid ran no episode (no ``near`` cell), else it is empty.
     """
 
     flight_id: str
     rows: tuple[dict[str, Any], ...]
     episodes: tuple[Episode, ...]
     views: dict[int, tuple[bytes, tuple[float, float]]] = field(default_factory=dict)
+    skipped: str = ""
 
 
 def true_class_index(index: ViewIndex, class_names: Sequence[str], path: Path) -> int:
@@ -336,6 +298,9 @@ def replay_grid(
         spec: The grid's flight spec (``avlogs.sim`` ``FlightSpec``), needed by the
             closed-loop engine to rebuild the scene.
         keep_views: Closed loop: keep the rendered views of this many first episodes.
+
+    Raises:
+        NoNearCellError: ``near`` starts and no cell of the grid is near.
     """
     if config.engine == "closed-loop":
         from avlogs.replay.closed_loop import fly_grid
@@ -344,6 +309,10 @@ def replay_grid(
     index, true_idx, camera, perceiver = open_grid(flight, perceiver, config.tolerance)
     centre = (camera.cx_px, camera.cy_px)
     px = (index.grid.cell_shift_px(camera.fx_px), index.grid.cell_shift_px(camera.fy_px))
+    seq = episode_seed(config.seed, index.flight_id)
+    truth = object_views(flight, index)  # before the cache: a skipped grid perceives nothing
+    rng = np.random.default_rng(seq)
+    starts = start_cells(index, config, (camera.fx_px, camera.fy_px), rng, truth)
     views: ViewSource
     table: PerceptionTable | None = None
     if config.cache:
@@ -358,10 +327,6 @@ def replay_grid(
         true_prob = {
             c: float(views.view(ts[0]).probabilities[true_idx]) for c, ts in index.views.items()
         }
-    seq = episode_seed(config.seed, index.flight_id)
-    truth = object_views(flight, index)
-    rng = np.random.default_rng(seq)
-    starts = start_cells(index, config, (camera.fx_px, camera.fy_px), rng, truth)
     controller = make_controller(config, true_prob)
     rows: list[dict[str, Any]] = []
     episodes: list[Episode] = []
@@ -425,7 +390,7 @@ def episode_row(
         "engine": config.engine,
         "end_x_px": end_px[0],
         "end_y_px": end_px[1],
-        "starts": config.starts,
+        "starts": str(config.starts),
         # Filled by start_facts (where it started) and by the experiment (which model).
         "start_x_px": math.nan,
         "start_y_px": math.nan,
@@ -484,7 +449,10 @@ def _replay_one(
 ) -> GridReplay:
     path, perceiver, config, cache_dir, spec, keep = args
     folder = Path(cache_dir) if cache_dir else None
-    return replay_grid(open_flight(path), perceiver, config, folder, spec=spec, keep_views=keep)
+    try:
+        return replay_grid(open_flight(path), perceiver, config, folder, spec=spec, keep_views=keep)
+    except NoNearCellError as err:  # this grid cannot start near: skipped, and said why
+        return GridReplay(err.flight_id, (), (), skipped=err.reason)
 
 
 def replay(
@@ -499,7 +467,8 @@ def replay(
     keep_views: int = 0,
 ) -> tuple[pd.DataFrame, list[GridReplay]]:
     """Replay every grid, one task per grid; return the results table (rows sorted by
-    flight, episode) and the grids' episodes in flight order.
+    flight, episode) and the grids' episodes in flight order. A grid with no ``near``
+    cell is skipped: it has no rows, and its :class:`GridReplay` says why.
 
     Args:
         workers: Processes (a local pool) or an :class:`~avlogs.executor.Executor`.
@@ -508,7 +477,7 @@ def replay(
 
     Raises:
         ReplayError: No flights, a flight that is not a grid scan, mismatched classes,
-            or (closed loop) a grid whose scene cannot be rebuilt.
+            (closed loop) a grid whose scene cannot be rebuilt, or every grid skipped.
     """
     if not flights:
         raise ReplayError(
@@ -544,6 +513,12 @@ def replay(
         jobs,
         on_result=None if progress is None else (lambda _i, g: progress(g.flight_id)),
     )
+    if all(g.skipped for g in results):
+        why = "; ".join(f"{g.flight_id}: {g.skipped}" for g in results)
+        raise ReplayError(
+            f"Every grid was skipped ({why}); no episode can start --starts {config.starts}"
+            " on them. Use --starts uniform or a ring (e.g. --starts ring:0-120)."
+        )
     rows = [r for g in results for r in g.rows]
     table = pd.DataFrame(rows, columns=list(RESULT_COLUMNS))
     table = table.sort_values(["flight", "episode"], kind="stable").reset_index(drop=True)

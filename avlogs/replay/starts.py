@@ -1,16 +1,25 @@
 """Start distributions: where on a grid an episode starts, and the start ring it counts in.
 
 A replay experiment draws each episode's start cell uniformly from a set of candidate
-cells; which set is part of the experiment (``avlogs replay --starts``):
+cells; which set is part of the experiment (``avlogs replay --starts``, parsed once into
+a :class:`StartSpec`):
 
 - ``uniform``: every recorded cell of the grid (up to ±360 x ±180 px off centre on the
   demo grids, where most of the object can be out of frame);
 - ``near``: the paper's "random initial locations close to the object": the cells where
-  the **whole object is in frame**, from the simulator's ground truth: the object's
-  ground-truth mask at the cell reaches no pixel within :data:`BORDER_PX` of the frame's
-  edge, and keeps at least :data:`NEAR_SHARE` of its area at the centre cell (so it is
-  not hidden behind clutter). Grids without ground-truth masks (imported real flights)
-  cannot say where the object is: ``near`` refuses them and names the ring form instead;
+  the **whole object is in frame in every frame logged there**, from the simulator's
+  ground truth. An episode starts on all of its start cell's frames (fused at step 0;
+  only the first with ``--first-frame-only``), so a cell is near only when each of them
+  shows the whole object: in every frame of the cell the object's ground-truth mask
+  reaches no pixel within :data:`BORDER_PX` of the frame's edge and keeps at least
+  :data:`NEAR_SHARE` of its area at the centre cell (the mean over the centre cell's
+  frames), so it is not hidden behind clutter. A mask that does not decode, or a frame
+  of the grid without one, is an error (the flight is damaged). Grids without
+  ground-truth masks (imported real flights) cannot say where the object is: ``near``
+  refuses them and names the ring form instead. A grid where no cell is near (an object
+  that never fits the frame) cannot start a ``near`` episode: a replay of many grids
+  skips it, names it and says why (:class:`NoNearCellError`); every grid skipped is an
+  error;
 - ``ring:R1-R2``: the cells whose image offset from the centre cell is between R1 and R2
   pixels in the larger of the two axes (Chebyshev distance, ``R1 < max(|x|, |y|) <= R2``,
   and ``0 <= ...`` when R1 is 0, as the start rings count an offset on an edge), e.g.
@@ -19,7 +28,8 @@ cells; which set is part of the experiment (``avlogs replay --starts``):
 Every episode is also labelled with its **start ring**, the band of the same Chebyshev
 distance it starts in (:data:`RING_EDGES_PX`: ``0-60``, ``60-120``, ``120-180``,
 ``180-240``, ``240+``; an offset on an edge counts in the inner ring), so any result can
-be broken down by how far off centre it started.
+be broken down by how far off centre it started, and with the object's share in frame
+there (the mean over the start cell's frames).
 """
 
 from __future__ import annotations
@@ -30,25 +40,32 @@ from collections.abc import Iterable
 from dataclasses import dataclass
 from functools import lru_cache
 from pathlib import Path
-from typing import TYPE_CHECKING, Final
+from typing import TYPE_CHECKING, Any, Final, Literal
 
 from avlogs.errors import ReplayError
 
 if TYPE_CHECKING:
+    import numpy as np
+
     from avlogs.io import Flight
     from avlogs.replay.index import Cell, ViewIndex
+    from avlogs.replay.run import ReplayConfig
 
 __all__ = [
     "BORDER_PX",
     "NEAR_SHARE",
     "RING_EDGES_PX",
+    "NoNearCellError",
     "ObjectViews",
+    "StartKind",
     "StartSpec",
     "candidate_cells",
     "object_views",
     "parse_starts",
     "ring_label",
     "ring_labels",
+    "start_cells",
+    "start_facts",
 ]
 
 #: ``near``: the object's mask area at a start cell, as a share of its area at the centre
@@ -66,19 +83,46 @@ _EDGE_TOL_PX: Final = 0.5
 _RING_RE: Final = re.compile(r"^ring:(\d+(?:\.\d+)?)-(\d+(?:\.\d+)?)$")
 
 
+#: The kinds of start distribution.
+StartKind = Literal["uniform", "near", "ring"]
+
+_FORMS: Final = (
+    "use uniform, near or ring:R1-R2 (image pixels off the grid centre, e.g. ring:0-120)"
+)
+
+
 @dataclass(frozen=True, slots=True)
 class StartSpec:
-    """A parsed start distribution.
+    """A start distribution, parsed once (:func:`parse_starts`) and passed on as it is.
+
+    ``str(spec)`` is its normal form (``near``, ``ring:0-120``): the ``starts`` column
+    of the results and the ``--starts`` value that gives it again.
 
     Attributes:
         kind: ``uniform``, ``near`` or ``ring``.
         r_min_px: Ring only: the smallest Chebyshev offset from the centre cell (px).
-        r_max_px: Ring only: the largest (px).
+        r_max_px: Ring only: the largest (px). Both are finite, so that the spec's
+            ``dataclasses.asdict`` is plain JSON; other kinds leave them 0.
+
+    Raises:
+        ReplayError: An unknown kind, or a ring whose radii are not finite with
+            ``0 <= r_min_px <= r_max_px``.
     """
 
-    kind: str
+    kind: StartKind = "uniform"
     r_min_px: float = 0.0
-    r_max_px: float = math.inf
+    r_max_px: float = 0.0
+
+    def __post_init__(self) -> None:
+        if self.kind not in ("uniform", "near", "ring"):
+            raise ReplayError(f"--starts {self.kind!r} is not a start distribution; {_FORMS}.")
+        lo, hi = self.r_min_px, self.r_max_px
+        if self.kind == "ring" and not (math.isfinite(hi) and 0 <= lo <= hi):
+            raise ReplayError(
+                f"--starts {self}: the ring's inner radius {lo:g} exceeds {hi:g}."
+                if lo > hi
+                else f"--starts {self}: a ring's radii are finite pixels >= 0."
+            )
 
     def __str__(self) -> str:
         if self.kind != "ring":
@@ -86,24 +130,44 @@ class StartSpec:
         return f"ring:{self.r_min_px:g}-{self.r_max_px:g}"
 
 
-def parse_starts(text: str) -> StartSpec:
-    """Parse ``uniform``, ``near`` or ``ring:R1-R2`` (pixels, ``0 <= R1 <= R2``).
+def parse_starts(text: str | StartSpec) -> StartSpec:
+    """Parse ``uniform``, ``near`` or ``ring:R1-R2`` (pixels, ``0 <= R1 <= R2``); a
+    :class:`StartSpec` is returned as it is.
 
     Raises:
         ReplayError: Anything else, with the accepted forms.
     """
-    if text in ("uniform", "near"):
-        return StartSpec(text)
+    if isinstance(text, StartSpec):
+        return text
+    if text == "uniform":
+        return StartSpec("uniform")
+    if text == "near":
+        return StartSpec("near")
     m = _RING_RE.match(text) if isinstance(text, str) else None
     if m is None:
-        raise ReplayError(
-            f"--starts {text!r} is not a start distribution; use uniform, near or"
-            " ring:R1-R2 (image pixels off the grid centre, e.g. ring:0-120)."
+        raise ReplayError(f"--starts {text!r} is not a start distribution; {_FORMS}.")
+    return StartSpec("ring", float(m.group(1)), float(m.group(2)))
+
+
+class NoNearCellError(ReplayError):
+    """No cell of a grid is ``near``: it cannot start a near episode (a replay of many
+    grids skips it).
+
+    Attributes:
+        flight_id: The grid.
+        reason: Why, in a few words (``config.json``'s ``skipped_flights``).
+    """
+
+    def __init__(self, flight_id: str, reason: str) -> None:
+        super().__init__(
+            f"{flight_id}: {reason}, so no episode can start --starts near there; replay it"
+            " with --starts uniform or a ring (e.g. --starts ring:0-120)."
         )
-    lo, hi = float(m.group(1)), float(m.group(2))
-    if lo > hi:
-        raise ReplayError(f"--starts {text!r}: the ring's inner radius {lo:g} exceeds {hi:g}.")
-    return StartSpec("ring", lo, hi)
+        self.flight_id = flight_id
+        self.reason = reason
+
+    def __reduce__(self) -> tuple[Any, ...]:
+        return (type(self), (self.flight_id, self.reason))
 
 
 def ring_label(x_px: float, y_px: float) -> str:
@@ -129,12 +193,13 @@ class ObjectViews:
     """What the simulator's ground truth says about the object at each recorded cell.
 
     Attributes:
-        share: Cell → the object's mask area at the cell's first view, as a share of its
-            area at the centre cell's (the ``start_share`` column; perspective can make
-            it exceed 1 off centre).
-        in_frame: Cell → whether the whole object is in frame there: its mask touches no
-            pixel within :data:`BORDER_PX` of the frame's edge, and it keeps at least
-            :data:`NEAR_SHARE` of its centre area (not hidden behind clutter).
+        share: Cell → the object's mask area in the cell's frames (their mean), as a
+            share of its mean area in the centre cell's frames (the ``start_share``
+            column; perspective can make it exceed 1 off centre).
+        in_frame: Cell → whether the whole object is in frame in every frame of the
+            cell: no mask touches a pixel within :data:`BORDER_PX` of the frame's edge,
+            and each keeps at least :data:`NEAR_SHARE` of the centre area (not hidden
+            behind clutter).
     """
 
     share: dict[Cell, float]
@@ -146,8 +211,11 @@ BORDER_PX: Final = 2
 
 
 @lru_cache(maxsize=256)
-def _mask_stats(path: str, size: int, mtime_ns: int) -> dict[int, tuple[float, bool]] | None:
-    """Log time → (object pixels, whether they reach the frame's border) of every mask."""
+def _mask_stats(
+    path: str, size: int, mtime_ns: int
+) -> tuple[dict[int, tuple[float, bool]], tuple[int, ...]] | None:
+    """Log time → (object pixels, whether they reach the frame's border) of every mask
+    that decodes, and the log times of those that do not; ``None`` without masks."""
     # Imported here: parsing --starts (the CLI) must not load OpenCV.
     import cv2
     import numpy as np
@@ -158,34 +226,66 @@ def _mask_stats(path: str, size: int, mtime_ns: int) -> dict[int, tuple[float, b
     if flight.summary.topic(schema.TOPIC_GT_MASK) is None:
         return None
     stats: dict[int, tuple[float, bool]] = {}
+    bad: list[int] = []
     b = BORDER_PX
     for _topic, t_ns, msg in flight.iter_messages([schema.TOPIC_GT_MASK]):
         raw = np.frombuffer(bytes(msg.data), np.uint8)
-        mask = cv2.imdecode(raw, cv2.IMREAD_GRAYSCALE)
+        mask = cv2.imdecode(raw, cv2.IMREAD_GRAYSCALE) if raw.size else None
         if mask is None:
+            bad.append(int(t_ns))
             continue
         on = mask > 127
         edge = bool(on[:b].any() or on[-b:].any() or on[:, :b].any() or on[:, -b:].any())
         stats[int(t_ns)] = (float(np.count_nonzero(on)), edge)
-    return stats
+    return stats, tuple(bad)
+
+
+def _damaged(flight: Flight, index: ViewIndex, what: str, times: list[int]) -> ReplayError:
+    """The error for masks that do not decode or are missing, naming the first frame."""
+    where = {t: (c, k, len(ts)) for c, ts in index.views.items() for k, t in enumerate(ts)}
+    t = times[0]
+    if t in where:
+        (ix, iy), k, n = where[t]
+        at = f"cell ({ix}, {iy}), frame {k + 1} of {n}"
+    else:
+        at = "a frame on no cell of the view index"
+    more = f" ({len(times)} frames in all)" if len(times) > 1 else ""
+    return ReplayError(
+        f"{index.flight_id} ({flight.path}) {what} for the frame at log time {t} ns"
+        f" ({at}){more}; the flight is damaged and its ground truth cannot say where the"
+        f" object is: regenerate it (avlogs simulate ... --only {index.flight_id})."
+    )
 
 
 def object_views(flight: Flight, index: ViewIndex) -> ObjectViews | None:
-    """The object's ground truth at every recorded cell; ``None`` when the grid has no
-    ground-truth masks (an imported real flight), no centre view, or no object at the
-    centre (then nothing is known about where the object is)."""
+    """The object's ground truth at every recorded cell, over all of each cell's frames;
+    ``None`` when the grid has no ground-truth masks (an imported real flight), no centre
+    view, or no object at the centre (then nothing is known about where the object is).
+
+    Raises:
+        ReplayError: A mask that does not decode, or a frame of a cell without a mask
+            (a damaged flight), naming the flight, the frame and its cell.
+    """
     path = Path(flight.path)
     st = path.stat()
-    stats = _mask_stats(str(path.resolve()), st.st_size, st.st_mtime_ns)
-    centre = index.views.get((0, 0))
-    if not stats or not centre or stats.get(centre[0], (0.0, False))[0] <= 0:
+    masks = _mask_stats(str(path.resolve()), st.st_size, st.st_mtime_ns)
+    if masks is None or not (masks[0] or masks[1]):
         return None
-    ref = stats[centre[0]][0]
+    stats, bad = masks
+    if bad:
+        raise _damaged(flight, index, "has a ground-truth mask that does not decode", [*bad])
+    missing = [t for ts in index.views.values() for t in ts if t not in stats]
+    if missing:
+        raise _damaged(flight, index, "has no ground-truth mask", missing)
+    centre = index.views.get((0, 0), ())
+    ref = sum(stats[t][0] for t in centre) / max(len(centre), 1)
+    if ref <= 0:
+        return None
     share, in_frame = {}, {}
     for c, ts in index.views.items():
-        area, edge = stats.get(ts[0], (0.0, True))
-        share[c] = area / ref
-        in_frame[c] = not edge and area / ref >= NEAR_SHARE
+        frames = [stats[t] for t in ts]
+        share[c] = sum(area for area, _edge in frames) / (ref * len(frames))
+        in_frame[c] = all(not edge and area / ref >= NEAR_SHARE for area, edge in frames)
     return ObjectViews(share, in_frame)
 
 
@@ -227,3 +327,56 @@ def candidate_cells(
         if (lo <= 0 or max(abs(c[0] * px), abs(c[1] * py)) > lo + _EDGE_TOL_PX)
         and max(abs(c[0] * px), abs(c[1] * py)) <= hi
     ]
+
+
+def start_cells(
+    index: ViewIndex,
+    config: ReplayConfig,
+    focal_px: tuple[float, float] | float,
+    rng: np.random.Generator,
+    truth: ObjectViews | None = None,
+) -> list[Cell]:
+    """Draw ``config.episodes_per_grid`` start cells from ``config.starts`` (with
+    replacement when there are fewer candidates).
+
+    Args:
+        truth: The grid's :func:`object_views` (``near`` needs it).
+
+    Raises:
+        NoNearCellError: ``near`` and no cell of the grid (within ``start_max_px``) is.
+        ReplayError: No recorded cell fits another start distribution, or ``near`` on a
+            grid without ground-truth masks.
+    """
+    fx, fy = (focal_px, focal_px) if isinstance(focal_px, int | float) else focal_px
+    px, py = index.grid.cell_shift_px(fx), index.grid.cell_shift_px(fy)
+    lim = config.start_max_px
+    pool = [
+        c for c in index.cells if lim is None or (abs(c[0]) * px <= lim and abs(c[1]) * py <= lim)
+    ]
+    spec = config.start_spec
+    cand = candidate_cells(index, spec, (px, py), truth, pool)
+    within = f" within {lim:g} px of the centre" if lim is not None else ""
+    if not cand and spec.kind == "near":
+        raise NoNearCellError(index.flight_id, f"no cell holds the whole object{within}")
+    if not cand:
+        raise ReplayError(
+            f"No recorded start cell of {index.flight_id} fits --starts {spec}{within};"
+            f" the grid has {len(index.cells)} recorded cells, {px:.1f} x {py:.1f} px apart."
+        )
+    n = config.episodes_per_grid
+    picks = rng.choice(len(cand), size=n, replace=n > len(cand))
+    starts = [cand[int(i)] for i in picks]
+    return starts if config.only_first is None else starts[: config.only_first]
+
+
+def start_facts(
+    start: Cell, cell_px: tuple[float, float], truth: ObjectViews | None
+) -> dict[str, Any]:
+    """The results-table columns that say where an episode started."""
+    x, y = start[0] * cell_px[0], start[1] * cell_px[1]
+    return {
+        "start_x_px": x,
+        "start_y_px": y,
+        "start_ring": ring_label(x, y),
+        "start_share": math.nan if truth is None else float(truth.share.get(start, 0.0)),
+    }

@@ -1,8 +1,11 @@
 """Start distributions, written from the rules in ``avlogs/replay/starts.py``'s docstring:
-uniform = every recorded cell; near = the object's ground-truth mask reaches no pixel
-within 2 px of the frame's edge and keeps >= 50% of its area at the centre cell;
-ring:R1-R2 = R1 < max(|x|, |y|) <= R2 image px (0 <= when R1 = 0); start rings by the
-same Chebyshev distance with edges 60/120/180/240 px (an edge counts inward).
+uniform = every recorded cell; near = in every frame of the cell the object's
+ground-truth mask reaches no pixel within 2 px of the frame's edge and keeps >= 50% of
+its area at the centre cell (its mean over the centre cell's frames); a cell's share is
+the mean over its frames; a mask that does not decode, or a frame without one, is an
+error; a grid with no near cell is skipped by a replay of many grids (all skipped: an
+error); ring:R1-R2 = R1 < max(|x|, |y|) <= R2 image px (0 <= when R1 = 0); start rings
+by the same Chebyshev distance with edges 60/120/180/240 px (an edge counts inward).
 
 The mask areas are recomputed here from the raw MCAP with the ``mcap`` reader and its
 ROS 2 decoder, sharing no code with the engine.
@@ -10,7 +13,10 @@ ROS 2 decoder, sharing no code with the engine.
 
 from __future__ import annotations
 
+import json
+import math
 import zlib
+from dataclasses import asdict
 from pathlib import Path
 
 import cv2
@@ -49,34 +55,44 @@ def masked_grid(tmp_path_factory: pytest.TempPathFactory) -> Path:
     return path
 
 
-def _masks_by_log_time(path: Path) -> dict[int, np.ndarray]:
-    masks = {}
+def _masks_by_log_time(path: Path) -> dict[int, np.ndarray | None]:
+    """Log time -> the decoded mask (True on the object), None where it does not decode."""
+    masks: dict[int, np.ndarray | None] = {}
     with path.open("rb") as f:
         reader = make_reader(f, decoder_factories=[DecoderFactory()])
         for _schema, channel, message, msg in reader.iter_decoded_messages():
             if channel.topic == "/camera/gt_mask/compressed":
                 img = cv2.imdecode(np.frombuffer(bytes(msg.data), np.uint8), cv2.IMREAD_GRAYSCALE)
-                masks[message.log_time] = img > 127
+                masks[message.log_time] = None if img is None else img > 127
     return masks
 
 
+def _frame_shares(path: Path) -> dict[tuple[int, int], list[float]]:
+    """Cell -> each frame's mask area over the mean area of the centre cell's frames."""
+    index = load_or_build_view_index(open_flight(path))
+    masks = _masks_by_log_time(path)
+    centre = np.mean([masks[t].sum() for t in index.views[(0, 0)]])
+    return {c: [masks[t].sum() / centre for t in ts] for c, ts in index.views.items()}
+
+
 def _expected_shares(path: Path) -> dict[tuple[int, int], float]:
-    index = load_or_build_view_index(open_flight(path))
-    masks = _masks_by_log_time(path)
-    centre = masks[index.views[(0, 0)][0]].sum()
-    return {c: masks[ts[0]].sum() / centre for c, ts in index.views.items()}
+    return {c: float(np.mean(s)) for c, s in _frame_shares(path).items()}
 
 
-def _expected_near(path: Path) -> set[tuple[int, int]]:
+def _expected_near(path: Path, frames: int | None = None) -> set[tuple[int, int]]:
+    """The near cells: every frame (or only the first ``frames``) holds the whole object."""
     index = load_or_build_view_index(open_flight(path))
     masks = _masks_by_log_time(path)
-    shares = _expected_shares(path)
+    shares = _frame_shares(path)
     near = set()
     for c, ts in index.views.items():
-        m = masks[ts[0]]
-        inner = np.zeros_like(m)
-        inner[2:-2, 2:-2] = True
-        if not (m & ~inner).any() and shares[c] >= 0.5:
+        whole = []
+        for t, share in list(zip(ts, shares[c], strict=True))[:frames]:
+            m = masks[t]
+            inner = np.zeros_like(m)
+            inner[2:-2, 2:-2] = True
+            whole.append(not (m & ~inner).any() and share >= 0.5)
+        if all(whole):
             near.add(c)
     return near
 
@@ -204,3 +220,106 @@ def test_a_ring_and_the_start_rings_agree_on_edges(masked_grid):
     drawn = _starts(masked_grid, "ring:40-80")
     assert {max(abs(c[0]), abs(c[1])) for c in drawn} == {2}  # px = 40: cells 2 apart
     assert px == pytest.approx(40.0)
+
+
+# --- every frame of a cell, damaged masks, grids without near cells, the parsed spec ---
+
+
+def test_near_asks_every_frame_of_a_cell(jittered_grid):
+    near = _expected_near(jittered_grid)
+    first_only = _expected_near(jittered_grid, frames=1)
+    assert first_only - near  # a later frame's jitter cuts the object: not vacuous
+    assert set(_starts(jittered_grid, "near")) == near
+
+
+def test_a_cells_share_is_the_mean_over_its_frames(jittered_grid):
+    from avlogs.replay.starts import object_views
+
+    flight = open_flight(jittered_grid)
+    truth = object_views(flight, load_or_build_view_index(flight))
+    assert truth is not None
+    expected = _expected_shares(jittered_grid)
+    assert truth.share == pytest.approx(expected)
+
+
+@pytest.fixture(params=["undecodable", "missing"])
+def damaged_masks(request, tmp_path, monkeypatch) -> tuple[Path, str]:
+    """A 3x3-cell masked grid from the real simulator whose third mask is written as
+    bytes no decoder reads, or not written at all."""
+    import avlogs.io.writer as writer
+    from tests.replay.conftest import render_box_grid
+
+    real = writer.FlightWriter.add_mask
+    calls = iter(range(1_000))
+
+    def add_mask(self, stamp_ns: int, png: bytes) -> None:
+        if next(calls) != 2:
+            real(self, stamp_ns, png)
+        elif request.param == "undecodable":
+            real(self, stamp_ns, b"not a PNG " + png[16:])
+
+    monkeypatch.setattr(writer.FlightWriter, "add_mask", add_mask)
+    path = render_box_grid(tmp_path, "box-grid-damaged", 200.0, (40.0, 40.0))
+    return path, request.param
+
+
+def test_a_damaged_mask_is_an_error_naming_the_frame(damaged_masks, perceiver, tmp_path):
+    path, damage = damaged_masks
+    index = load_or_build_view_index(open_flight(path))
+    masks = _masks_by_log_time(path)
+    bad = [t for ts in index.views.values() for t in ts if masks.get(t) is None]
+    assert len(bad) == 1, bad
+    cell = next(c for c, ts in index.views.items() if bad[0] in ts)
+    what = "does not decode" if damage == "undecodable" else "has no ground-truth mask"
+    pattern = (
+        rf"box-grid-damaged.*{what}.*log time {bad[0]} ns.*cell \({cell[0]}, {cell[1]}\),"
+        r" frame 1 of 1.*regenerate"
+    )
+    for starts in ("near", "uniform"):  # the start_share column needs the masks too
+        cfg = ReplayConfig(mode="passive", episodes_per_grid=2, starts=starts)
+        with pytest.raises(ReplayError, match=pattern):
+            replay([path], perceiver, cfg, cache_dir=tmp_path / "cache")
+
+
+def test_a_grid_without_near_cells_is_skipped(small_masked_grid, huge_grid, perceiver, tmp_path):
+    cfg = ReplayConfig(mode="passive", episodes_per_grid=5, starts="near")
+    table, grids = replay([huge_grid, small_masked_grid], perceiver, cfg, cache_dir=tmp_path)
+    assert set(table["flight"]) == {"box-grid-small"} and len(table) == 5
+    skipped = {g.flight_id: g.skipped for g in grids if g.skipped}
+    assert list(skipped) == ["box-grid-huge"]
+    assert "no cell holds the whole object" in skipped["box-grid-huge"]
+    assert [g.flight_id for g in grids if not g.skipped] == ["box-grid-small"]
+
+
+def test_every_grid_skipped_is_an_error(huge_grid, perceiver, tmp_path):
+    cfg = ReplayConfig(mode="passive", episodes_per_grid=5, starts="near")
+    with pytest.raises(
+        ReplayError, match=r"Every grid was skipped.*box-grid-huge: no cell holds.*--starts"
+    ):
+        replay([huge_grid], perceiver, cfg, cache_dir=tmp_path)
+
+
+def test_other_distributions_without_cells_still_fail(huge_grid):
+    with pytest.raises(ReplayError, match=r"No recorded start cell .* fits --starts ring:500-600"):
+        _starts(huge_grid, "ring:500-600")
+
+
+def test_starts_are_parsed_once_into_a_typed_spec():
+    from avlogs.cli.replay import _starts as cli_starts
+    from avlogs.replay.starts import StartSpec
+
+    spec = cli_starts("ring:0-120")
+    assert spec == StartSpec("ring", 0.0, 120.0)
+    assert ReplayConfig(starts=spec).starts is spec  # handed on, not parsed again
+    cfg = ReplayConfig(starts="near")  # a library caller's text is parsed once, here
+    assert cfg.starts == StartSpec("near")
+    assert cfg.to_dict()["starts"] == "near"
+    assert ReplayConfig(starts=spec).to_dict()["starts"] == "ring:0-120"
+    # Plain JSON even through dataclasses.asdict (tuning records write it so).
+    assert json.loads(json.dumps(asdict(cfg), allow_nan=False))["starts"]["kind"] == "near"
+    with pytest.raises(ReplayError, match="inner radius 5 exceeds 1"):
+        StartSpec("ring", 5.0, 1.0)
+    with pytest.raises(ReplayError, match="radii are finite pixels >= 0"):
+        StartSpec("ring", 0.0, math.inf)
+    with pytest.raises(ReplayError, match="not a start distribution"):
+        StartSpec("far")  # type: ignore[arg-type]
