@@ -3,9 +3,9 @@
 :func:`run_experiment` is what ``avlogs replay`` does: it loads the trained run's
 perceiver, builds every grid's perception cache once (one task per grid on the
 executor), replays each mode at each threshold (plus the active-only sweep), writes
-``results.parquet`` and ``config.json`` (everything needed to reproduce, and the grids
-the start distribution skipped) and, when asked, saves some episodes as flight logs
-under ``OUT/episodes/``.
+``results.parquet`` and ``config.json`` (everything needed to reproduce, the run's
+environment, and the grids the start distribution skipped) and, when asked, saves some
+episodes as flight logs under ``OUT/episodes/``.
 """
 
 from __future__ import annotations
@@ -25,6 +25,7 @@ from avlogs._version import __version__
 from avlogs.errors import ConfigError
 from avlogs.executor import Executor
 from avlogs.io import load_manifest, manifest_root, open_flight, resolve_entry_path
+from avlogs.io.environment import describe_environment
 from avlogs.models import load_run_config, set_torch_threads
 from avlogs.replay.episodes import save_episode
 from avlogs.replay.index import load_or_build_view_index
@@ -290,6 +291,7 @@ def run_experiment(
         "thresholds": list(experiment.thresholds),
         "sweep": [t for t in experiment.sweep if t not in experiment.thresholds],
         "replay": [c.to_dict() for c in configs],
+        "environment": describe_environment(),
     }
     replayed = base.engine == "replay"
     step_table = pd.DataFrame(steps, columns=list(STEP_COLUMNS)) if replayed else None

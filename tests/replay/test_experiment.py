@@ -1,10 +1,11 @@
 """``avlogs replay`` as a whole: the results folder's ``config.json`` names the grids a
 start distribution skipped (``skipped_flights``, one stderr line each unless
-``--quiet``)."""
+``--quiet``) and the environment the replay ran in (``environment``)."""
 
 from __future__ import annotations
 
 import json
+from importlib import metadata
 from pathlib import Path
 
 import pandas as pd
@@ -57,3 +58,15 @@ def test_every_grid_skipped_is_one_error_line(huge_grid, tmp_path, capsys):
     assert main([*argv, "--quiet"]) != 0
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and err[0].startswith("error: Every grid was skipped"), err
+
+
+def test_config_records_the_environment(small_masked_grid, tmp_path):
+    run, out = _tiny_run(tmp_path), tmp_path / "uniform"
+    argv = [*_argv(run, out, small_masked_grid), "--episodes-per-grid", "1", "--quiet"]
+    assert main(argv) == 0
+    config = json.loads((out / "config.json").read_text())
+    env = config["environment"]
+    assert env["packages"]["numpy"] == metadata.version("numpy")
+    assert env["packages"]["torch"] == metadata.version("torch")
+    assert {"python", "cpu_model", "cpu_flags", "mesa", "variables"} <= set(env)
+    assert config["skipped_flights"] == []
