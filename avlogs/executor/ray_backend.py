@@ -1,58 +1,32 @@
-"""One way to run independent tasks in parallel: map tasks to ordered results.
-
-Simulation (one task per flight), the perception-cache build and replay (one task per
-grid) all go through :class:`Executor`. A task is a picklable top-level function applied
-to a picklable argument; its result depends on the argument alone, so results are the
-same, in the same order, for any number of workers, and any backend: the local process
-pool (:class:`LocalExecutor`) or Ray, on one machine or a cluster (:class:`RayExecutor`).
-
-- ``map(fn, tasks, on_result=...)`` returns ``[fn(t) for t in tasks]`` in task order;
-  ``on_result(i, result)`` is called in the caller's process as each task finishes (in
-  completion order): progress bars and incremental saves hang there.
-- A task that raises cancels the tasks not yet started and the error propagates.
-- Ctrl-C (``KeyboardInterrupt``) cancels the pending tasks, stops the workers and
-  propagates: nothing keeps running behind the caller's back. Workers ignore Ctrl-C
-  themselves (the terminal sends it to every process of the command); the caller stops
-  them with SIGTERM, which unwinds the running task like an exception — so a
-  half-written output removes itself — and ends the worker without a traceback.
-
-``workers=1`` runs the tasks in the calling process, one after the other (no pickling,
-the same results). ``close()`` releases what an executor holds (a Ray it started); both
-executors are context managers.
+"""The Ray backend: tasks as Ray tasks, on a single-node Ray this process starts or on a
+cluster (``--executor ray [--ray-address HOST:PORT]``, docs/scale.md).
 """
 
 from __future__ import annotations
 
 import contextlib
-import functools
 import importlib
 import importlib.util
 import logging
 import os
 import pickle
-import signal
 import socket
 import sys
 from collections.abc import Callable, Sequence
-from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
-from multiprocessing import get_context
-from types import FrameType, TracebackType
-from typing import Any, Final, Protocol, TypeVar
+from types import TracebackType
+from typing import Any, Final, TypeVar
 
 from avlogs.errors import ConfigError, ExecutorError
+from avlogs.executor.base import (
+    MAX_RETRIES,
+    OnResult,
+    check_retries,
+    check_workers,
+    first_line,
+    lost_task,
+)
 
-__all__ = [
-    "EXECUTORS",
-    "RAY_INSTALL_HINT",
-    "Executor",
-    "LocalExecutor",
-    "OnResult",
-    "RayExecutor",
-    "make_executor",
-]
-
-#: The executor kinds :func:`make_executor` builds (``--executor``).
-EXECUTORS: Final = ("local", "ray")
+__all__ = ["RAY_INSTALL_HINT", "RayExecutor"]
 
 #: What to do when ``--executor ray`` finds no Ray.
 RAY_INSTALL_HINT: Final = (
@@ -64,143 +38,6 @@ RAY_INSTALL_HINT: Final = (
 T = TypeVar("T")
 R = TypeVar("R")
 
-#: Called as ``on_result(task index, result)`` in the caller's process as each task ends.
-OnResult = Callable[[int, R], None]
-
-
-class Executor(Protocol):
-    """Runs independent tasks; see the module docstring for the contract."""
-
-    @property
-    def workers(self) -> int:
-        """How many tasks run at once."""
-        ...
-
-    def map(
-        self, fn: Callable[[T], R], tasks: Sequence[T], *, on_result: OnResult[R] | None = None
-    ) -> list[R]:
-        """Return ``[fn(t) for t in tasks]``, in task order."""
-        ...
-
-    def close(self) -> None:
-        """Release what the executor holds; it may not be used afterwards."""
-        ...
-
-
-class LocalExecutor:
-    """Tasks in this process (``workers=1``) or a pool of ``workers`` spawned processes.
-
-    Args:
-        workers: Processes running tasks at once (>= 1).
-        initializer: Called once in each worker process before its first task (e.g. to
-            give torch one thread per process, so OpenMP threads do not contend). Not
-            called for ``workers=1``, which runs in the caller's process as it is.
-
-    Raises:
-        ConfigError: If ``workers < 1``.
-    """
-
-    def __init__(self, workers: int = 1, initializer: Callable[[], None] | None = None) -> None:
-        if isinstance(workers, bool) or not isinstance(workers, int) or workers < 1:
-            raise ConfigError(f"--workers must be an integer >= 1, got {workers!r}.")
-        self._workers = workers
-        self._initializer = initializer
-
-    @property
-    def workers(self) -> int:
-        """How many tasks run at once."""
-        return self._workers
-
-    def close(self) -> None:
-        """Nothing to release: each :meth:`map` starts and stops its own pool."""
-
-    def __enter__(self) -> LocalExecutor:
-        return self
-
-    def __exit__(
-        self, kind: type[BaseException] | None, err: BaseException | None, tb: TracebackType | None
-    ) -> None:
-        self.close()
-
-    def map(
-        self, fn: Callable[[T], R], tasks: Sequence[T], *, on_result: OnResult[R] | None = None
-    ) -> list[R]:
-        """Run the tasks here or on the pool; results in task order (module docstring)."""
-        items = list(tasks)
-        if self._workers == 1 or len(items) <= 1:
-            out: list[R] = []
-            for i, task in enumerate(items):
-                out.append(fn(task))
-                if on_result is not None:
-                    on_result(i, out[-1])
-            return out
-        return self._pool_map(fn, items, on_result)
-
-    def _pool_map(
-        self, fn: Callable[[T], R], items: list[T], on_result: OnResult[R] | None
-    ) -> list[R]:
-        results: dict[int, R] = {}
-        pool = ProcessPoolExecutor(
-            min(self._workers, len(items)),
-            mp_context=get_context("spawn"),
-            initializer=functools.partial(_worker_start, self._initializer),
-        )
-        try:
-            pending: dict[Future[R], int] = {
-                pool.submit(_run_task, fn, t): i for i, t in enumerate(items)
-            }
-            while pending:
-                done, _ = wait(pending, return_when=FIRST_COMPLETED)
-                for fut in sorted(done, key=pending.__getitem__):
-                    i = pending.pop(fut)
-                    results[i] = fut.result()  # re-raises a task's error here
-                    if on_result is not None:
-                        on_result(i, results[i])
-        except BaseException:
-            _stop(pool)
-            raise
-        pool.shutdown(wait=True)
-        return [results[i] for i in range(len(items))]
-
-
-class _Terminated(SystemExit):
-    """Raised in a worker by SIGTERM: unwinds its task, then the worker exits quietly."""
-
-
-def _on_sigterm(signum: int, _frame: FrameType | None) -> None:
-    raise _Terminated(128 + signum)
-
-
-def _worker_start(initializer: Callable[[], None] | None) -> None:
-    """Set up a worker process: Ctrl-C is the caller's to handle, SIGTERM unwinds."""
-    signal.signal(signal.SIGINT, signal.SIG_IGN)
-    signal.signal(signal.SIGTERM, _on_sigterm)
-    if initializer is not None:
-        initializer()
-
-
-def _run_task(fn: Callable[[T], R], task: T) -> R:
-    """Run one task in a worker; when stopped, leave once the task has unwound."""
-    try:
-        return fn(task)
-    except _Terminated as stop:
-        os._exit(int(stop.code or 143))  # the pool would otherwise wait for its next task
-
-
-def _stop(pool: ProcessPoolExecutor) -> None:
-    """Cancel what has not started and end the workers now (an error or Ctrl-C)."""
-    # The pool forgets its processes on shutdown: take them first.
-    procs: dict[Any, Any] = dict(getattr(pool, "_processes", None) or {})
-    pool.shutdown(wait=False, cancel_futures=True)
-    for proc in list(procs.values()):
-        if proc.is_alive():
-            proc.terminate()
-    for proc in list(procs.values()):
-        proc.join(timeout=5)
-        if proc.is_alive():  # a task that ignores SIGTERM (stuck in C code)
-            proc.kill()
-            proc.join(timeout=5)
-
 
 class RayExecutor:
     """Tasks as Ray tasks: on a single-node Ray this process starts, or on a cluster.
@@ -208,7 +45,7 @@ class RayExecutor:
     Each task runs ``fn(task)`` in a Ray worker process (one CPU each), in the folder
     the caller runs in (so relative paths mean the same there: a cluster's nodes need
     the caller's files at the same paths, e.g. a shared file system). Outputs are
-    written by the tasks themselves, atomically, as with :class:`LocalExecutor`.
+    written by the tasks themselves, atomically, as with :class:`~avlogs.executor.LocalExecutor`.
 
     - At most ``workers`` tasks are in flight; the next is submitted as one ends, and
       ``on_result`` is called here as each ends (a ``ray.wait`` loop).
@@ -246,12 +83,10 @@ class RayExecutor:
         address: str | None = None,
         initializer: Callable[[], None] | None = None,
         *,
-        max_retries: int = 3,
+        max_retries: int = MAX_RETRIES,
     ) -> None:
-        if isinstance(workers, bool) or not isinstance(workers, int) or workers < 1:
-            raise ConfigError(f"--workers must be an integer >= 1, got {workers!r}.")
-        if isinstance(max_retries, bool) or not isinstance(max_retries, int) or max_retries < 0:
-            raise ConfigError(f"max_retries must be an integer >= 0, got {max_retries!r}.")
+        workers = check_workers(workers)
+        max_retries = check_retries(max_retries)
         if address is not None and not address.strip():
             raise ConfigError("--ray-address is empty; pass HOST:PORT of the head node.")
         if importlib.util.find_spec("ray") is None:
@@ -370,7 +205,7 @@ class RayExecutor:
         except (Exception, SystemExit) as err:
             # Ray exits the process when a cluster stops answering while it connects;
             # a wrong token, another Ray version, a full /tmp: all the environment's.
-            why = _first_line(err).rstrip(".")
+            why = first_line(err).rstrip(".")
             if self._address is None:
                 raise ExecutorError(f"Could not start a local Ray: {why}.") from err
             raise ExecutorError(
@@ -396,11 +231,14 @@ class RayExecutor:
             # Cancelled by someone else (`ray.cancel` elsewhere): as an interrupt.
             raise KeyboardInterrupt from None
         except ray.exceptions.RayError as err:
-            name = getattr(fn, "__qualname__", repr(fn))
-            raise ExecutorError(
-                f"Task {i + 1} of {total} ({name}) was lost {self._max_retries + 1} times"
-                f" ({type(err).__name__}: {_first_line(err)}): a worker process or node"
-                " kept dying. Rerun the same command to resume; check the nodes' memory."
+            raise lost_task(
+                i,
+                total,
+                fn,
+                self._max_retries + 1,
+                f"{type(err).__name__}: {first_line(err)}",
+                died="a worker process or node",
+                whose="the nodes'",
             ) from err
 
 
@@ -480,34 +318,3 @@ def _check_reachable(address: str, timeout_s: float = 5.0) -> None:
             f"Nothing answers at --ray-address {address} ({err.strerror or err}): start the"
             f" head node there (`ray start --head --port {port}`) or pass its address."
         ) from None
-
-
-def _first_line(err: BaseException) -> str:
-    text = str(err).strip()
-    return text.splitlines()[0] if text else type(err).__name__
-
-
-def make_executor(
-    kind: str = "local",
-    workers: int = 1,
-    *,
-    initializer: Callable[[], None] | None = None,
-    address: str | None = None,
-) -> Executor:
-    """Build the executor ``kind`` names: ``local`` (:class:`LocalExecutor`) or ``ray``
-    (:class:`RayExecutor`, on the cluster at ``address``, or a local Ray when None).
-
-    Raises:
-        ConfigError: An unknown kind, a bad worker count, an address without ``ray``, or
-            ``ray`` without Ray installed.
-        ExecutorError: Nothing listens at ``address``.
-    """
-    if kind == "local":
-        if address is not None:
-            raise ConfigError(
-                f"--ray-address {address} needs --executor ray (the local pool has no address)."
-            )
-        return LocalExecutor(workers, initializer)
-    if kind == "ray":
-        return RayExecutor(workers, address, initializer)
-    raise ConfigError(f"--executor {kind!r} is unknown; use {' or '.join(EXECUTORS)}.")
