@@ -13,7 +13,7 @@ from pathlib import Path
 
 import pytest
 
-from avlogs.errors import ConfigError
+from avlogs.errors import AvlogsError, ConfigError
 from avlogs.executor import LocalExecutor, make_executor
 
 
@@ -134,6 +134,88 @@ def test_on_result_is_called_as_each_task_ends() -> None:
     )
     assert sorted(seen) == [0, 1]
     assert seen[0] < seen[1] - 2
+
+
+def _runs(folder: Path, i: int) -> int:
+    """Record one more run of task ``i`` under ``folder``; return how many came before
+    (in files: a killed worker takes its memory with it)."""
+    before = len(list(folder.glob(f"{i}.*")))
+    (folder / f"{i}.{before}").touch()
+    return before
+
+
+def kill_first_run(job: tuple[str, int, bool, float]) -> int:
+    """Sleep ``nap_s``; on the first run of a task that ``dies``, SIGKILL this worker
+    process (as the out-of-memory killer does); else return ``10 * i``."""
+    folder, i, dies, nap_s = job
+    first = _runs(Path(folder), i) == 0
+    time.sleep(nap_s)
+    if dies and first:
+        os.kill(os.getpid(), signal.SIGKILL)
+    return 10 * i
+
+
+def kill_always(job: tuple[str, int]) -> int:
+    """Task 0 SIGKILLs its worker process on every run; the others return."""
+    folder, i = job
+    _runs(Path(folder), i)
+    if i == 0:
+        os.kill(os.getpid(), signal.SIGKILL)
+    return i
+
+
+def raise_on_three(job: tuple[str, int]) -> int:
+    folder, i = job
+    _runs(Path(folder), i)
+    if i == 3:
+        raise ValueError(f"task {i} failed")
+    return i
+
+
+def test_a_worker_killed_under_a_task_is_retried(tmp_path: Path) -> None:
+    """Tasks 1 and 2 SIGKILL their worker on their first run: both are run again, and
+    only they are charged for it. With one retry allowed, charging the tasks that were
+    merely in flight beside them (task 0 naps through both deaths) would run out."""
+    seen: list[tuple[int, int]] = []
+    jobs = [(str(tmp_path), i, i in (1, 2), 0.6 if i == 0 else 0.0) for i in range(4)]
+    out = LocalExecutor(2, max_retries=1).map(
+        kill_first_run, jobs, on_result=lambda i, r: seen.append((i, r))
+    )
+    assert out == [0, 10, 20, 30]
+    assert sorted(seen) == [(i, 10 * i) for i in range(4)]  # each reported once
+    runs = {i: len(list(tmp_path.glob(f"{i}.*"))) for i in range(4)}
+    assert runs[1] == runs[2] == 2, runs
+
+
+def test_a_task_error_is_not_retried(tmp_path: Path) -> None:
+    jobs = [(str(tmp_path), i) for i in range(6)]
+    with pytest.raises(ValueError, match="task 3 failed"):
+        LocalExecutor(2).map(raise_on_three, jobs)
+    assert len(list(tmp_path.glob("3.*"))) == 1
+
+
+def test_a_worker_that_keeps_dying_is_one_error_line(
+    monkeypatch: pytest.MonkeyPatch, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    """Past the retries (as many as Ray's), an ExecutorError: one ``error:`` line from
+    the CLI, exit status 2, no traceback."""
+    import avlogs.cli.info as info
+    from avlogs.cli.main import main
+    from avlogs.errors import ExecutorError
+    from avlogs.executor import MAX_RETRIES
+
+    jobs = [(str(tmp_path), i) for i in range(2)]
+    monkeypatch.setattr(info, "run", lambda _args: LocalExecutor(2).map(kill_always, jobs))
+    assert main(["info", str(tmp_path)]) == 2
+    err = capsys.readouterr().err.splitlines()
+    lost = (
+        f"error: Task 1 of 2 (kill_always) was lost {MAX_RETRIES + 1} times (its worker"
+        " process killed by SIGKILL): a worker process kept dying. Rerun the same command"
+        " to resume; check the machine's memory."
+    )
+    assert err == [lost]
+    assert len(list(tmp_path.glob("0.*"))) == MAX_RETRIES + 1
+    assert issubclass(ExecutorError, AvlogsError)
 
 
 def test_executor_flag_lists_every_kind() -> None:

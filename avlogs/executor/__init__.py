@@ -16,6 +16,11 @@ pool (:class:`LocalExecutor`) or Ray, on one machine or a cluster (:class:`RayEx
   them with SIGTERM, which unwinds the running task like an exception — so a
   half-written output removes itself — and ends the worker without a traceback.
 
+- A task whose worker process dies under it (out of memory, SIGKILL: a system failure)
+  is run again, up to :data:`MAX_RETRIES` times, by either backend; past that,
+  :class:`~avlogs.errors.ExecutorError` (one ``error:`` line from the CLI). An error the
+  task raises itself is never retried.
+
 ``workers=1`` runs the tasks in the calling process, one after the other (no pickling,
 the same results). ``close()`` releases what an executor holds (a Ray it started); both
 executors are context managers.
@@ -30,12 +35,13 @@ from __future__ import annotations
 from collections.abc import Callable
 
 from avlogs.errors import ConfigError
-from avlogs.executor.base import EXECUTORS, Executor, OnResult
+from avlogs.executor.base import EXECUTORS, MAX_RETRIES, Executor, OnResult
 from avlogs.executor.local import LocalExecutor
 from avlogs.executor.ray_backend import RAY_INSTALL_HINT, RayExecutor
 
 __all__ = [
     "EXECUTORS",
+    "MAX_RETRIES",
     "RAY_INSTALL_HINT",
     "Executor",
     "LocalExecutor",

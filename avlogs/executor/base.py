@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import signal
 from collections.abc import Callable, Sequence
 from typing import Final, Protocol, TypeVar
 
@@ -14,6 +15,7 @@ __all__ = [
     "OnResult",
     "check_retries",
     "check_workers",
+    "exit_text",
     "first_line",
     "lost_task",
 ]
@@ -97,3 +99,15 @@ def lost_task(
         f"Task {i + 1} of {total} ({name}) was lost {attempts} times ({why}): {died} kept"
         f" dying. Rerun the same command to resume; check {whose} memory."
     )
+
+
+def exit_text(exitcode: int | None) -> str:
+    """How a process ended, in words (``killed by SIGKILL``, ``exited with status 1``)."""
+    if exitcode is None:
+        return "ended without an exit status"
+    if exitcode < 0:
+        try:
+            return f"killed by {signal.Signals(-exitcode).name}"
+        except ValueError:
+            return f"killed by signal {-exitcode}"
+    return f"exited with status {exitcode}"
