@@ -9,7 +9,9 @@ import subprocess
 import sys
 import textwrap
 import time
+import types
 from pathlib import Path
+from typing import Any
 
 import pytest
 
@@ -347,3 +349,93 @@ def test_pipeline_hands_the_executor_to_its_task_stages(
     # Before simulate, then before each replay (uniform and near, the paper's modes and
     # active-plus) and closed loop.
     assert starts == [0, 3, 4, 5, 6, 7]
+
+
+#: The machine's outward address, as Ray finds it (a UDP "connect" towards the internet).
+OUTWARD = "10.0.0.5"
+
+
+class _FakeRay:
+    """What RayExecutor sees of Ray 2.61 when it starts a local Ray: ``ray.init``
+    turns a node address of 127.0.0.1 into the machine's outward one unless Ray's
+    constant ``ENABLE_RAY_CLUSTER`` is off (``services.resolve_ip_for_localhost``); the
+    servers of a node whose address is not loopback listen on every interface."""
+
+    def __init__(self, constants: Any) -> None:
+        self.constants = constants
+        self.inits: list[dict[str, Any]] = []
+        self.node: str | None = None
+        self.util = types.SimpleNamespace(get_node_ip_address=lambda: self.node)
+
+    def remote(self, fn: Any) -> Any:
+        return types.SimpleNamespace(options=lambda **_kw: fn)
+
+    def is_initialized(self) -> bool:
+        return self.node is not None
+
+    def init(self, **kw: Any) -> None:
+        clusters = getattr(self.constants, "ENABLE_RAY_CLUSTER", True)
+        self.inits.append({**kw, "clusters_enabled": clusters})
+        ip = kw.get("_node_ip_address") or OUTWARD
+        self.node = OUTWARD if ip in ("127.0.0.1", "localhost") and clusters else ip
+
+    def shutdown(self) -> None:
+        self.node = None
+
+
+@pytest.fixture
+def fake_ray(monkeypatch: pytest.MonkeyPatch) -> _FakeRay:
+    import importlib.machinery
+    import importlib.util
+
+    constants = types.SimpleNamespace(ENABLE_RAY_CLUSTER=True)
+    fake = _FakeRay(constants)
+    real = importlib.util.find_spec
+    spec = importlib.machinery.ModuleSpec("ray", None)
+    monkeypatch.setattr(
+        importlib.util, "find_spec", lambda name, *a: spec if name == "ray" else real(name, *a)
+    )
+    monkeypatch.setitem(sys.modules, "ray", fake)
+    monkeypatch.setitem(sys.modules, "ray._private.ray_constants", constants)
+    return fake
+
+
+def test_a_local_ray_listens_on_loopback_only(fake_ray: _FakeRay) -> None:
+    from avlogs.executor import RayExecutor
+
+    with RayExecutor(2) as ex:
+        ex.start()
+        assert fake_ray.node == "127.0.0.1"
+        (init,) = fake_ray.inits
+        assert init["address"] == "local" and init["_node_ip_address"] == "127.0.0.1"
+        assert init["clusters_enabled"] is False  # kept as given, not made outward
+        assert fake_ray.constants.ENABLE_RAY_CLUSTER is True  # restored after
+    assert fake_ray.node is None  # stopped by close()
+
+
+def test_a_local_ray_off_loopback_is_stopped_and_refused(
+    fake_ray: _FakeRay, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """Where Ray's switch is gone (another Ray version), the node comes up outward: it
+    is shut down at once and refused with what to do instead."""
+    from avlogs.errors import ExecutorError
+    from avlogs.executor import RayExecutor
+
+    monkeypatch.setitem(sys.modules, "ray._private.ray_constants", None)  # not importable
+    ex = RayExecutor(1)
+    refused = r"The local Ray started on address 10\.0\.0\.5, not 127\.0\.0\.1: it would listen"
+    with pytest.raises(ExecutorError, match=refused):
+        ex.start()
+    assert fake_ray.node is None
+
+
+def test_a_cluster_is_joined_as_it_listens(fake_ray: _FakeRay) -> None:
+    """With an address the user chose the cluster, and where its nodes listen."""
+    from avlogs.executor import RayExecutor
+
+    with RayExecutor(2, address="auto") as ex:
+        ex.start()
+        (init,) = fake_ray.inits
+        assert init["address"] == "auto" and "_node_ip_address" not in init
+        assert init["clusters_enabled"] is True
+        assert fake_ray.node == OUTWARD

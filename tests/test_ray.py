@@ -1,9 +1,11 @@
 """``--executor ray``: the RayExecutor's contract, Ctrl-C, and a real two-node cluster.
 
-Ray listens on every network interface, whatever node address it is given, so each Ray
-here runs inside a network namespace that has only ``lo`` (``unshare -n``, then ``ip
-link set lo up``; needs root or user namespaces, and the test is skipped with the reason
-where that is refused): nothing of it can be reached from outside this machine. The
+A local Ray that RayExecutor starts listens on loopback only (checked here, in a
+namespace where the machine has an outward address); a cluster's nodes started with
+``ray start`` listen on every interface. So each Ray here runs inside a network
+namespace that has only ``lo`` (``unshare -n``, then ``ip link set lo up``; needs root
+or user namespaces, and the test is skipped with the reason where that is refused):
+nothing of it can be reached from outside this machine. The
 scenarios run in ``tests/ray_run.py`` inside the namespace, each in a fresh subprocess
 with its own Ray folder (``RAY_TMPDIR``) and token (``RAY_AUTH_TOKEN``, so nothing is
 written to ``~/.ray``); this side checks the reports and outputs they leave, and that
@@ -13,6 +15,7 @@ scenario, with the local pipeline it is compared with, about 60 s of it).
 
 from __future__ import annotations
 
+import ipaddress
 import json
 import os
 import re
@@ -129,6 +132,61 @@ def test_contract_on_a_local_ray(tmp_path: Path, ray_env: dict[str, str]) -> Non
     # close() shuts down the Ray it started, and leaves one started before it running.
     assert r["running_before_close"] and not r["running_after_close"]
     assert r["shared"] == 7 and r["shared_left_running"]
+
+
+#: Run in a namespace where the machine has an outward address (10.99.0.1, the route
+#: to anywhere): a local Ray started by RayExecutor, its node's address and every TCP
+#: socket listening in the namespace while it runs (``/proc/net/tcp{,6}``, hex).
+LISTENERS = """
+import json, sys
+from pathlib import Path
+import ray
+from avlogs.executor import RayExecutor
+
+with RayExecutor(1) as ex:
+    ex.map(abs, [-1])
+    node = ray.util.get_node_ip_address()
+    listening = []
+    for table in ("tcp", "tcp6"):
+        for row in Path("/proc/net", table).read_text().splitlines()[1:]:
+            cols = row.split()
+            if cols[3] == "0A":  # LISTEN
+                listening.append(cols[1])
+print(json.dumps({"node": node, "listening": listening}))
+"""
+OUTWARD = "ip addr add 10.99.0.1/32 dev lo && ip route add default dev lo src 10.99.0.1"
+
+
+def _address(hex_address: str) -> ipaddress.IPv4Address | ipaddress.IPv6Address:
+    """``/proc/net/tcp``'s ``0100007F:1F90`` (host byte order, 32-bit words) as an
+    address; an IPv4 address mapped into IPv6 as itself."""
+    raw = bytes.fromhex(hex_address.split(":")[0])
+    fixed = b"".join(raw[k : k + 4][::-1] for k in range(0, len(raw), 4))
+    if len(fixed) == 4:
+        return ipaddress.IPv4Address(fixed)
+    v6 = ipaddress.IPv6Address(fixed)
+    return v6.ipv4_mapped or v6
+
+
+def test_a_local_ray_listens_on_loopback_only(ray_env: dict[str, str]) -> None:
+    """Ray would turn the node address 127.0.0.1 into the machine's outward one and
+    then listen on every interface; the Ray RayExecutor starts keeps to loopback."""
+    script = f'ip link set lo up && {OUTWARD} && exec "$0" "$@"'
+    done = subprocess.run(
+        ["unshare", "-n", "sh", "-c", script, sys.executable, "-c", LISTENERS],
+        env=ray_env,
+        capture_output=True,
+        text=True,
+        timeout=180,
+        check=False,
+        cwd=ROOT,
+    )
+    assert done.returncode == 0, done.stderr[-3000:]
+    found = json.loads(done.stdout.strip().splitlines()[-1])
+    assert found["node"] == "127.0.0.1"
+    addresses = [_address(a) for a in found["listening"]]
+    assert len(addresses) >= 3, found  # the GCS, the raylet, the driver's core worker
+    assert [a for a in addresses if not a.is_loopback] == [], found
 
 
 def test_ctrl_c_stops_a_ray_run(tmp_path: Path, ray_env: dict[str, str]) -> None:

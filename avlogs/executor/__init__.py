@@ -27,7 +27,7 @@ executors are context managers.
 
 Modules: :mod:`~avlogs.executor.base` (the protocol, the retry count, checks),
 :mod:`~avlogs.executor.local` (the process pool), :mod:`~avlogs.executor.ray_backend`
-(Ray).
+(Ray; a local Ray listens on loopback only).
 """
 
 from __future__ import annotations

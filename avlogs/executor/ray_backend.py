@@ -1,5 +1,12 @@
 """The Ray backend: tasks as Ray tasks, on a single-node Ray this process starts or on a
 cluster (``--executor ray [--ray-address HOST:PORT]``, docs/scale.md).
+
+A Ray this process starts listens on the loopback interface only (127.0.0.1): nothing
+of it can be reached from another machine. Ray itself turns a node address of
+127.0.0.1 into the machine's outward one (and its servers then listen on every
+interface) unless it runs as a local-only Ray, the way it runs on macOS and Windows;
+:class:`RayExecutor` starts it that way and checks the node's address afterwards. To
+serve other machines, start a head node (``ray start --head``) and pass its address.
 """
 
 from __future__ import annotations
@@ -7,12 +14,13 @@ from __future__ import annotations
 import contextlib
 import importlib
 import importlib.util
+import ipaddress
 import logging
 import os
 import pickle
 import socket
 import sys
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Iterator, Sequence
 from types import TracebackType
 from typing import Any, Final, TypeVar
 
@@ -26,7 +34,7 @@ from avlogs.executor.base import (
     lost_task,
 )
 
-__all__ = ["RAY_INSTALL_HINT", "RayExecutor"]
+__all__ = ["LOOPBACK", "RAY_INSTALL_HINT", "RayExecutor"]
 
 #: What to do when ``--executor ray`` finds no Ray.
 RAY_INSTALL_HINT: Final = (
@@ -34,6 +42,9 @@ RAY_INSTALL_HINT: Final = (
     " `pip install 'avlogs[ray]'` (on the driver and every node of the cluster),"
     " or use --executor local."
 )
+
+#: The address a local Ray's node takes, and the only interface it listens on.
+LOOPBACK: Final = "127.0.0.1"
 
 T = TypeVar("T")
 R = TypeVar("R")
@@ -59,7 +70,8 @@ class RayExecutor:
       more and propagates.
     - Ray starts on the first :meth:`map` that has tasks. With no ``address`` this
       starts a local single-node Ray with ``workers`` CPUs (no dashboard, worker output
-      not forwarded here) and :meth:`close` shuts it down; with an ``address`` it
+      not forwarded here, listening on loopback only: module docstring) and
+      :meth:`close` shuts it down; with an ``address`` it
       connects to that cluster and :meth:`close` only disconnects. A Ray this process
       had already initialised is used as it is and left running.
 
@@ -174,7 +186,8 @@ class RayExecutor:
 
         Raises:
             ConfigError: Ray cannot be imported.
-            ExecutorError: The cluster cannot be reached, or a local Ray not started.
+            ExecutorError: The cluster cannot be reached, or a local Ray not started (or
+                started on an address other than loopback).
         """
         if self._ray is not None:
             return
@@ -191,17 +204,18 @@ class RayExecutor:
         options: dict[str, Any] = {"log_to_driver": False, "logging_level": logging.WARNING}
         if self._address is None:
             # "local": a new single-node Ray even where RAY_ADDRESS names a cluster; its
-            # node's address is loopback (no probe of the network for one).
+            # node's address is loopback, and so is every interface it listens on.
             options |= {
                 "address": "local",
                 "num_cpus": self._workers,
                 "include_dashboard": False,
-                "_node_ip_address": "127.0.0.1",
+                "_node_ip_address": LOOPBACK,
             }
         else:
             options["address"] = self._address
         try:
-            ray.init(**options)
+            with _local_only() if self._address is None else contextlib.nullcontext():
+                ray.init(**options)
         except (Exception, SystemExit) as err:
             # Ray exits the process when a cluster stops answering while it connects;
             # a wrong token, another Ray version, a full /tmp: all the environment's.
@@ -214,8 +228,10 @@ class RayExecutor:
                 " it), the cluster's token (RAY_AUTH_TOKEN or ~/.ray/auth_token) and that"
                 " Ray's version here matches the cluster's."
             ) from err
-        _ray_messages_to_stderr()
         self._ray, self._owned = ray, True
+        if self._address is None:
+            _check_loopback(ray, self.close)
+        _ray_messages_to_stderr()
 
     def _get(self, ref: Any, i: int, total: int, fn: Callable[..., Any]) -> Any:
         """A finished task's result; its own error re-raised as it was raised."""
@@ -275,6 +291,49 @@ def _cancel(ray: Any, refs: list[Any]) -> None:
     if refs:
         with contextlib.suppress(Exception):  # Ray itself is going down
             ray.wait(refs, num_returns=len(refs), timeout=10)
+
+
+@contextlib.contextmanager
+def _local_only() -> Iterator[None]:
+    """Run ``ray.init`` as Ray runs a local-only Ray (on macOS and Windows): there it
+    keeps a node address of 127.0.0.1 instead of replacing it with the machine's outward
+    address, whose servers listen on every interface. Ray reads the switch
+    (``RAY_ENABLE_WINDOWS_OR_OSX_CLUSTER``) once, at import, into a constant of its
+    private module; it is set for the call and restored. Where a later Ray moved it,
+    nothing is set, and :func:`_check_loopback` refuses what starts."""
+    constants: Any = None
+    with contextlib.suppress(ImportError):
+        constants = importlib.import_module("ray._private.ray_constants")
+    if constants is None or not hasattr(constants, "ENABLE_RAY_CLUSTER"):
+        yield
+        return
+    before = constants.ENABLE_RAY_CLUSTER
+    constants.ENABLE_RAY_CLUSTER = False
+    try:
+        yield
+    finally:
+        constants.ENABLE_RAY_CLUSTER = before
+
+
+def _check_loopback(ray: Any, close: Callable[[], None]) -> None:
+    """Refuse a local Ray whose node is not on loopback (it would listen beyond it).
+
+    Raises:
+        ExecutorError: The node's address is not a loopback address (after ``close``).
+    """
+    try:
+        node = str(ray.util.get_node_ip_address())
+        on_loopback = ipaddress.ip_address(node).is_loopback
+    except (AttributeError, ValueError) as err:
+        node, on_loopback = f"unknown ({first_line(err)})", False
+    if not on_loopback:
+        close()
+        raise ExecutorError(
+            f"The local Ray started on address {node}, not {LOOPBACK}: it would listen"
+            " on the network, so it was stopped. Start a Ray head node yourself (`ray"
+            " start --head --node-ip-address ADDRESS`) and pass --ray-address, or use"
+            " --executor local."
+        )
 
 
 def _ray_messages_to_stderr() -> None:
