@@ -37,6 +37,7 @@ from tqdm import tqdm
 
 from avlogs._version import __version__
 from avlogs.errors import ModelError
+from avlogs.io.environment import describe_environment
 from avlogs.models.augment import augment_batch
 from avlogs.models.checkpoint import (
     checkpoint_paths,
@@ -196,6 +197,7 @@ def train(
         "torch_version": torch.__version__,
         "torch_threads": torch.get_num_threads(),
         "device": str(device),
+        "environment": describe_environment(),
         **(run_info or {}),
         "model": model_config.to_dict(),
         "train": config.to_dict(),

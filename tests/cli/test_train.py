@@ -110,6 +110,10 @@ def test_tiny_train_and_offline_eval(
     config = json.loads((run / "config.json").read_text())
     assert config["model"]["class_names"] == ["pen", "mug"] and config["train"]["epochs"] == 2
     assert config["data"]["val_source"] == "held-out"
+    # What shaped the numbers: the result-shaping versions and the machine.
+    env = config["environment"]
+    assert env["packages"]["torch"] == torch.__version__ and env["packages"]["numpy"]
+    assert env["python"] and isinstance(env["cpu_flags"], list) and "mesa" in env
 
     assert main(["eval", "--mode", "offline", "--run", str(run), "--quiet"]) == 0
     assert "offline accuracy" in capsys.readouterr().out
