@@ -332,6 +332,9 @@ def test_pipeline_hands_the_executor_to_its_task_stages(
     starts: list[int] = []
     monkeypatch.setattr(pipeline, "run_verb_in_process", lambda argv: calls.append(list(argv)))
     monkeypatch.setattr(RayExecutor, "start", lambda self: starts.append(len(calls)))
+    # Nothing to tune on (tests/cli/test_pipeline.py covers the stage).
+    untuned = {"chosen": {"min_relative_strength": 0.5, "max_drop": None}, "fusion": "none"}
+    monkeypatch.setattr(pipeline, "_tune", lambda *_a, **_k: untuned)
     argv = ["pipeline", "--preset", "tiny", "--out", str(tmp_path / "p"), "--executor", "ray"]
     assert main([*argv, "--workers", "3", "--quiet"]) == 0
     by_stage = {}

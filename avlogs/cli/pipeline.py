@@ -2,7 +2,9 @@
 
 Stages: simulate (or regenerate the committed manifest) → per training seed (``--seeds``):
 train → offline eval → replays of every mode from uniform starts (with an active
-threshold sweep) and from near starts (the paper's protocol) → the first episodes of
+threshold sweep) and from near starts (the paper's protocol), each followed by
+active-plus's settings chosen on the validation grids from that replay's settings
+(:mod:`avlogs.replay.tune`) and active-plus replayed with them → the first episodes of
 each grid flown in closed loop (first seed) → with ``--ablation``, the same for a model
 trained on the centred free flights only → report (with the replay fidelity, the seeds'
 spread and the ablation) → a rerun recording of a few episodes. Each stage runs the same
@@ -106,63 +108,60 @@ def add_parser(sub: Any) -> None:
 
 
 def _tune(
+    ctx: Stages,
+    name: str,
+    key: dict[str, Any],
     run_dir: Path,
     manifest: Path,
     root: Path,
-    starts: str,
-    preset: dict[str, Any],
+    replay_dir: Path,
     out: Path,
     cache: Path,
     shared: Executor,
-) -> None:
-    """Choose active-plus's settings on the manifest's validation grids (never the test
-    grids) for ``starts``: its stopping rules and how it fuses the views it saw (``none``,
-    ``mean``, ``product``); write ``out`` (``tuning-STARTS.json``).
+) -> dict[str, Any]:
+    """The tuning stage: active-plus's stopping rules and fusion, chosen on the
+    manifest's validation grids (never the test grids) by
+    :func:`~avlogs.replay.tune.choose_settings`, starting from the settings of the test
+    replay in ``replay_dir``; write ``out`` (``tuning-STARTS.json``) and return it.
 
-    Each fusion gets :func:`~avlogs.replay.tune.choose_on_validation`'s best stopping
-    rules; the fusion with the highest validation accuracy wins (ties: fewer moves, then
-    the order none, mean, product)."""
-    from avlogs.io.atomic import write_atomic
+    A dataset without a validation split (the tiny preset) has nothing to tune on:
+    ``out`` says so, and the stage is not marked done, so a rerun on a manifest that has
+    validation grids by then tunes. A manifest that cannot be read, or has a validation
+    split without grid scans, is an error (nothing is written)."""
     from avlogs.io.jsonutil import dumps_strict
-    from avlogs.replay.controllers import ActivePlusConfig
-    from avlogs.replay.engine import EpisodeConfig
-    from avlogs.replay.experiment import grid_flights
-    from avlogs.replay.model import perceiver_from_run
-    from avlogs.replay.run import ReplayConfig
-    from avlogs.replay.tune import choose_on_validation
+    from avlogs.replay import tune
 
-    try:
-        flights = grid_flights(manifest, root, "val")
-    except ConfigError:  # no validation grids (the tiny preset): the documented prior
-        record: dict[str, Any] = {
-            "chosen": asdict(ActivePlusConfig()),
-            "fusion": "none",
-            "note": f"{manifest} has no validation grid scans: active-plus runs on its"
-            " defaults, chosen on nothing.",
-        }
-    else:
+    flights = tune.load_validation_grids(manifest, root)
+    base = tune.load_replay_base(replay_dir)
+    if not flights:
+        drop = "off" if base.active_plus.max_drop is None else base.active_plus.max_drop
+        note = (
+            f"{manifest} has no validation split: nothing to choose active-plus's settings"
+            f" on; it runs on the test replay's own (--plus-min-strength"
+            f" {base.active_plus.min_relative_strength}, --plus-max-drop {drop}, --fusion"
+            f" {base.episode.fusion})."
+        )
+        record = tune.Tuning.untuned(base, note).to_dict()
+        write_atomic(out, dumps_strict(record, indent=1))
+        (ctx.out / ".stages" / f"{name}.json").unlink(missing_ok=True)
+        ctx.log(f"{name}: nothing to tune ({manifest} has no validation split)")
+        return record
+    tune_key = {
+        **key,
+        "replay": base.to_dict(),
+        "flights": [str(f) for f in flights],
+        "fusions": list(tune.FUSIONS),
+        "candidates": [asdict(c) for c in tune.DEFAULT_CANDIDATES],
+    }
+
+    def work() -> None:
         _start(shared)
-        perceiver = perceiver_from_run(run_dir)
-        by_fusion = []
-        for fusion in ("none", "mean", "product"):
-            base = ReplayConfig(
-                episode=EpisodeConfig(threshold=preset["threshold"], fusion=fusion),
-                episodes_per_grid=preset["episodes_per_grid"],
-                starts=starts,
-            )
-            tuned = choose_on_validation(flights, perceiver, base, cache_dir=cache, workers=shared)
-            row = tuned.table[tuned.table["chosen"]].iloc[0]
-            by_fusion.append((float(row["accuracy"]), -float(row["mean_moves"]), fusion, tuned))
-        best = max(by_fusion, key=lambda b: (b[0], b[1], -("none", "mean", "product").index(b[2])))
-        record = {
-            "chosen": asdict(best[3].chosen),
-            "fusion": best[2],
-            "validation_accuracy": best[0],
-            "rule": "per fusion the best stopping rules on validation accuracy (ties: fewer"
-            " moves); then the fusion with the highest validation accuracy",
-            "by_fusion": {f: t.to_dict() for _a, _m, f, t in by_fusion},
-        }
-    write_atomic(out, dumps_strict(record, indent=1, default=str))
+        tuned = tune.choose_for_run(run_dir, flights, base, cache_dir=cache, workers=shared)
+        write_atomic(out, dumps_strict(tuned.to_dict(), indent=1, default=str))
+
+    run_stage(ctx, name, tune_key, [out], work)
+    chosen: dict[str, Any] = json.loads(out.read_text())
+    return chosen
 
 
 def _argv(*parts: object) -> list[str]:
@@ -271,17 +270,6 @@ def _run_stages(args: argparse.Namespace, shared: Executor) -> tuple[Path, Path,
         for starts in ("uniform", "near"):
             name = "replay" + ("" if starts == "uniform" else f"-{starts}") + tag
             replay_dir = out / name
-            # active-plus's settings, chosen on the validation grids for these starts.
-            tuning = out / f"tuning-{starts}{tag}.json"
-            tune_key = {**train_key, "starts": starts, "episodes": preset["episodes_per_grid"]}
-            tune_key["fusions"] = ["none", "mean", "product"]
-            tune = partial(
-                _tune, run_dir, used_manifest, data, starts, preset, tuning, out / "cache", shared
-            )
-            run_stage(ctx, f"tune-{starts}{tag}", tune_key, [tuning], tune)
-            tuned = json.loads(tuning.read_text())
-            plus, fusion = tuned["chosen"], tuned.get("fusion", "none")
-            drop = "off" if plus["max_drop"] is None else plus["max_drop"]
             sweep = preset["sweep"] if starts == "uniform" else ()
             sweep_text = ",".join(str(t) for t in sweep if t != preset["threshold"])
             replay_key = {
@@ -303,6 +291,22 @@ def _run_stages(args: argparse.Namespace, shared: Executor) -> tuple[Path, Path,
                 replay += _argv("--save-episodes", preset["save_episodes"])
             table = replay_dir / "results.parquet"
             run_stage(ctx, name, replay_key, [table], partial(_on_executor, shared, replay))
+            # active-plus's settings, chosen on the validation grids for these starts
+            # from that replay's own settings (so only what is tuned differs).
+            tuned = _tune(
+                ctx,
+                f"tune-{starts}{tag}",
+                train_key,
+                run_dir,
+                used_manifest,
+                data,
+                replay_dir,
+                out / f"tuning-{starts}{tag}.json",
+                out / "cache",
+                shared,
+            )
+            plus, fusion = tuned["chosen"], tuned["fusion"]
+            drop = "off" if plus["max_drop"] is None else plus["max_drop"]
             # active-plus, with its stopping rules and fusion as chosen on validation.
             plus_dir = out / name.replace("replay", "replay-plus", 1)
             plus_run = _argv("replay", *common, "--out", plus_dir, "--mode", "active-plus")

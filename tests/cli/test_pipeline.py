@@ -6,6 +6,7 @@ import json
 import shutil
 import subprocess
 import sys
+from dataclasses import asdict, replace
 from pathlib import Path
 
 import pandas as pd
@@ -50,7 +51,14 @@ def test_pipeline_outputs(tiny_pipeline: Path):
     assert set(near["starts"]) == {"near"} and (near["start_share"] >= 0.95).all()
     steps = pd.read_parquet(tiny_pipeline / "replay" / "steps.parquet")
     assert len(steps) == int(table["steps"].sum())  # a row per step of every episode
-    assert json.loads((tiny_pipeline / "tuning-near.json").read_text())["chosen"]
+    # tiny has no validation split: active-plus replays with the test replay's own
+    # settings, and the record holds exactly the config that replay ran with.
+    for starts, plus_dir in (("uniform", "replay-plus"), ("near", "replay-plus-near")):
+        tuning = json.loads((tiny_pipeline / f"tuning-{starts}.json").read_text())
+        assert tuning["tuned"] is False and "has no validation split" in tuning["note"]
+        ran = json.loads((tiny_pipeline / plus_dir / "config.json").read_text())["replay"]
+        assert ran == [tuning["replay"]]
+        assert not (tiny_pipeline / ".stages" / f"tune-{starts}.json").exists()
     config = json.loads((tiny_pipeline / "replay" / "config.json").read_text())
     assert config["sweep"] == [0.5, 0.7] and config["thresholds"] == [0.9]
     # The pipeline's recording of active episodes, and replay's own of every saved one.
@@ -67,9 +75,10 @@ def test_pipeline_resumes(tiny_pipeline: Path, capsys):
         main(["pipeline", "--preset", "tiny", "--out", str(tiny_pipeline), "--workers", "1"]) == 0
     )
     err = capsys.readouterr().err
-    # simulate, train, eval, then per start distribution (uniform, near) tune, replay and
-    # replay-plus, then closed-loop, report, view.
-    assert err.count("done already (skipped)") == 12
+    # simulate, train, eval, then per start distribution (uniform, near) replay and
+    # replay-plus, then closed-loop, report, view; tiny has nothing to tune on.
+    assert err.count("done already (skipped)") == 10
+    assert err.count("nothing to tune") == 2
     # Lose the replay's outputs (as if it was killed): only replay and what follows rerun.
     shutil.rmtree(tiny_pipeline / "replay")
     (tiny_pipeline / ".stages" / "report.json").unlink()
@@ -206,3 +215,81 @@ def test_an_interrupted_run_on_other_inputs_is_not_resumed(tiny_pipeline: Path, 
     assert config["train"]["seed"] == 5
     replayed = json.loads((out / "replay" / "config.json").read_text())
     assert replayed["train_seed"] == 5
+
+
+def test_tuning_stops_on_a_broken_manifest_and_tunes_once_it_is_fixed(
+    monkeypatch: pytest.MonkeyPatch, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+):
+    """The tune stage on the manifest the pipeline uses (the verbs replaced by the files
+    they leave, the choice itself by a stand-in): no validation split is nothing to tune
+    and no finished stage; a broken manifest is one error line and nothing recorded; the
+    fixed manifest is tuned, from the test replay's own settings, and then done."""
+    import avlogs.cli.pipeline as pipeline
+    import avlogs.replay.tune as tune
+    from avlogs.io import save_manifest
+    from avlogs.replay.controllers import ActivePlusConfig
+    from avlogs.replay.engine import EpisodeConfig
+    from avlogs.replay.run import ReplayConfig
+    from avlogs.sim.presets import build_preset
+
+    out = tmp_path / "p"
+    manifest = out / "data" / "manifest.yaml"
+    ran = ReplayConfig(episode=EpisodeConfig(threshold=0.9, budget=7), episodes_per_grid=10)
+    verbs: list[list[str]] = []
+
+    def verb(argv: list[str]) -> None:
+        verbs.append(list(argv))
+        if argv[0] == "simulate":
+            save_manifest(build_preset("tiny"), manifest)
+        elif argv[0] == "replay":  # its config.json, as run_experiment writes it
+            folder = Path(argv[argv.index("--out") + 1])
+            starts = argv[argv.index("--starts") + 1] if "--starts" in argv else "uniform"
+            folder.mkdir(parents=True, exist_ok=True)
+            config = {"replay": [replace(ran, mode="passive", starts=starts).to_dict()]}
+            (folder / "config.json").write_text(json.dumps(config))
+
+    chosen = ActivePlusConfig(0.25, 0.1)
+    tuned: list[tuple[list[Path], ReplayConfig]] = []
+
+    def choose(run_dir: Path, flights: list[Path], base: ReplayConfig, **_kw: object):
+        tuned.append((list(flights), base))
+        row = dict.fromkeys(tune.TABLE_COLUMNS, 0.5) | {"candidate": 0, "chosen": True}
+        table = pd.DataFrame([row], columns=list(tune.TABLE_COLUMNS))
+        result = tune.TuneResult(chosen, table, tuple(map(str, flights)), base)
+        return tune.Tuning(chosen, "mean", base, {"mean": result})
+
+    monkeypatch.setattr(pipeline, "run_verb_in_process", verb)
+    monkeypatch.setattr(tune, "choose_for_run", choose)
+    argv = ["pipeline", "--preset", "tiny", "--out", str(out), "--workers", "1", "--quiet"]
+    marker = out / ".stages" / "tune-uniform.json"
+    # 1. No validation split: the test replay's settings, and no finished stage.
+    assert main(argv) == 0
+    record = json.loads((out / "tuning-uniform.json").read_text())
+    assert record["tuned"] is False and record["chosen"] == asdict(ran.active_plus)
+    assert not marker.exists() and tuned == []
+    # 2. The manifest broken: one error line naming it, nothing tuned or recorded.
+    manifest.write_text("flights: [\n")
+    capsys.readouterr()
+    assert main(argv) == 2
+    err = capsys.readouterr().err.splitlines()
+    assert len(err) == 1 and err[0].startswith(f"error: Manifest {manifest} is not valid YAML")
+    assert not marker.exists() and tuned == []
+    # 3. Fixed, now with validation grids: tuned for both start distributions.
+    save_manifest(build_preset("demo"), manifest)
+    verbs.clear()
+    assert main(argv) == 0
+    assert [base for _f, base in tuned] == [
+        replace(ran, mode="passive", starts="uniform"),
+        replace(ran, mode="passive", starts="near"),
+    ]
+    val = [e for e in build_preset("demo").entries if e.split.value == "val"]
+    assert [f.name for f in tuned[0][0]] == [Path(e.path).name for e in val if "grid" in e.path]
+    record = json.loads((out / "tuning-uniform.json").read_text())
+    assert record["tuned"] is True and record["chosen"] == asdict(chosen)
+    assert record["fusion"] == "mean" and record["replay"]["episode"]["fusion"] == "mean"
+    assert marker.exists()
+    plus = next(v for v in verbs if v[0] == "replay" and "active-plus" in v)
+    assert plus[plus.index("--fusion") + 1] == "mean"
+    assert plus[plus.index("--plus-max-drop") + 1] == "0.1"
+    # 4. Done: a rerun does not tune again.
+    assert main(argv) == 0 and len(tuned) == 2

@@ -15,9 +15,15 @@ from avlogs.replay.engine import EpisodeConfig
 from avlogs.replay.run import ReplayConfig, replay
 from avlogs.replay.tune import (
     DEFAULT_CANDIDATES,
+    FUSIONS,
     TABLE_COLUMNS,
     TUNED_MODE,
+    Tuning,
+    choose_for_run,
     choose_on_validation,
+    choose_settings,
+    load_replay_base,
+    load_validation_grids,
 )
 from avlogs.types import FlightKind, Split
 
@@ -105,3 +111,103 @@ def test_bad_candidates(val_grid, perceiver, cands, match):
 def test_no_flights(perceiver):
     with pytest.raises(ReplayError, match=r"No validation grid scans"):
         choose_on_validation([], perceiver, BASE)
+
+
+def test_settings_and_fusion_are_chosen_from_the_given_replay(val_grid, perceiver, tmp_path):
+    """Per fusion the best stopping rules, from ``base`` with only the fusion changed;
+    then the fusion whose best scores highest (ties: fewer moves, then the order)."""
+    cands = [ActivePlusConfig(0.0, None), ActivePlusConfig(1.0, 0.1)]
+    tuning = choose_settings([val_grid], perceiver, BASE, candidates=cands, cache_dir=tmp_path)
+    assert tuning.tuned and list(tuning.by_fusion) == list(FUSIONS)
+    for fusion, result in tuning.by_fusion.items():
+        assert result.base == replace(
+            BASE, mode=TUNED_MODE, episode=replace(BASE.episode, fusion=fusion)
+        )
+    best = {f: r.table[r.table["chosen"]].iloc[0] for f, r in tuning.by_fusion.items()}
+    expected = min(
+        FUSIONS,
+        key=lambda f: (-best[f]["accuracy"], best[f]["mean_moves"], FUSIONS.index(f)),
+    )
+    assert tuning.fusion == expected and tuning.chosen == tuning.by_fusion[expected].chosen
+    applied = tuning.apply(BASE)
+    assert applied.mode == TUNED_MODE and applied.active_plus == tuning.chosen
+    assert applied.episode == replace(BASE.episode, fusion=expected)
+    record = json.loads(json.dumps(tuning.to_dict(), allow_nan=False))
+    assert record["tuned"] is True and record["fusion"] == expected
+    assert record["replay"] == applied.to_dict() and set(record["by_fusion"]) == set(FUSIONS)
+    assert record["validation_accuracy"] == best[expected]["accuracy"]
+
+
+def test_untuned_keeps_the_replays_settings():
+    base = replace(BASE, active_plus=ActivePlusConfig(0.75, 0.2))
+    tuning = Tuning.untuned(base, "nothing to tune on")
+    assert not tuning.tuned and tuning.chosen == base.active_plus and tuning.fusion == "none"
+    record = tuning.to_dict()
+    assert record == {
+        "tuned": False,
+        "chosen": {"min_relative_strength": 0.75, "max_drop": 0.2},
+        "fusion": "none",
+        "replay": replace(base, mode=TUNED_MODE).to_dict(),
+        "note": "nothing to tune on",
+    }
+
+
+def test_the_replay_base_is_read_back_as_it_ran(tmp_path: Path):
+    ran = replace(BASE, seed=4, starts="near", start_max_px=80.0, tolerance=0.2)
+    (tmp_path / "config.json").write_text(json.dumps({"replay": [ran.to_dict()]}))
+    assert load_replay_base(tmp_path) == ran
+    with pytest.raises(ReplayError, match=r"Cannot read the replay settings from .*config\.json"):
+        load_replay_base(tmp_path / "missing")
+
+
+def test_a_grid_of_another_split_than_the_manifests_is_refused(sim_flights, tmp_path):
+    grid = sim_flights["mug-grid"]  # a test grid, listed as val
+    refused = r"is a validation grid by the manifest but a test grid by its metadata"
+    with pytest.raises(ReplayError, match=refused):
+        choose_for_run(tmp_path, [grid], BASE)
+
+
+@pytest.mark.parametrize("fusions", [(), ("mean", "mean")])
+def test_bad_fusions(val_grid, perceiver, fusions):
+    with pytest.raises(ReplayError, match=r"Fusions to choose from must be distinct"):
+        choose_settings([val_grid], perceiver, BASE, fusions)
+
+
+def test_validation_grids_come_from_the_manifests_val_split(tmp_path: Path):
+    from avlogs.io import save_manifest
+    from avlogs.sim.presets import build_preset
+
+    demo = save_manifest(build_preset("demo"), tmp_path / "demo.yaml")
+    grids = load_validation_grids(demo, tmp_path / "data")
+    val = [e for e in build_preset("demo").entries if e.split is Split.VAL]
+    scans = [tmp_path / "data" / e.path for e in val if e.kind is FlightKind.GRID_SCAN]
+    assert grids == scans and len(grids) == 15
+    tiny = save_manifest(build_preset("tiny"), tmp_path / "tiny.yaml")
+    assert load_validation_grids(tiny) == []  # no validation split: nothing to tune
+
+
+def test_a_validation_split_without_grid_scans_is_an_error(tmp_path: Path):
+    from avlogs.io import save_manifest
+    from avlogs.sim.presets import build_preset
+
+    m = build_preset("tiny")
+    free = next(e for e in m.entries if e.kind is FlightKind.FREE_FLIGHT)
+    m = replace(m, entries=(*m.entries, replace(free, flight_id="x", split=Split.VAL)))
+    path = save_manifest(m, tmp_path / "manifest.yaml")
+    with pytest.raises(ReplayError) as err:
+        load_validation_grids(path)
+    assert str(err.value).startswith(
+        f"Manifest {path} has a validation split but no validation grid scans to choose"
+        " active-plus's settings on; its splits (flights/grid scans): train 2/0, test 3/1,"
+        " val 1/0."
+    )
+
+
+def test_an_unreadable_manifest_is_an_error(tmp_path: Path):
+    from avlogs.errors import ConfigError
+
+    with pytest.raises(ConfigError, match=r"Cannot read manifest .*missing\.yaml"):
+        load_validation_grids(tmp_path / "missing.yaml")
+    (tmp_path / "bad.yaml").write_text("flights: [\n")
+    with pytest.raises(ConfigError, match=r"bad\.yaml is not valid YAML"):
+        load_validation_grids(tmp_path / "bad.yaml")
