@@ -183,9 +183,14 @@ def records(frame: pd.DataFrame | None) -> list[dict[str, Any]] | None:
 
 
 def fidelity_of(results: pd.DataFrame, flown: pd.DataFrame, n_boot: int) -> Any:
-    """Replay against closed loop, on the replays made like the closed loop (its start
-    distribution, training seed and variant), which are the ones it pairs with."""
-    keys = [k for k in ("starts", "train_seed", "variant") if k in flown.columns]
+    """Replay against closed loop, on the replays made like the closed loop (its replay
+    seed, start distribution, training seed and variant), which are the ones it pairs
+    with; None when no replay was made like it."""
+    keys = [
+        k
+        for k in ("seed", "starts", "train_seed", "variant")
+        if k in flown.columns and k in results
+    ]
     like = flown[keys].drop_duplicates()
     replay = results.merge(like, on=keys) if keys else results
     if replay.empty:  # no replay made like the closed loop: nothing to pair it with

@@ -143,3 +143,14 @@ def test_a_key_column_only_one_table_has_is_not_used_to_pair():
         EvalError, match=r"closed-loop results hold 4 episodes more than once.*seed"
     ):
         replay_fidelity(replay, two, n_boot=50)
+
+
+def test_the_report_pairs_a_closed_loop_only_with_replays_of_its_seed():
+    from avlogs.report.tables import fidelity_of
+
+    replay = pd.concat([_episodes([True] * 4, seed=0), _episodes([False] * 4, seed=1)])
+    flown = _episodes([False] * 4, seed=1)
+    out = fidelity_of(replay, flown, n_boot=50)
+    assert out is not None  # the seed-1 replays, not both seeds' (a many-to-many pairing)
+    # A closed loop of a seed no replay used: nothing to pair, no section, no error.
+    assert fidelity_of(_episodes([True] * 4, seed=0), flown, n_boot=50) is None
