@@ -45,7 +45,13 @@ if TYPE_CHECKING:
         prepare_caches,
         replay,
     )
-    from avlogs.replay.starts import StartSpec, parse_starts, ring_label
+    from avlogs.replay.starts import (
+        NoNearCellError,
+        StartKind,
+        StartSpec,
+        parse_starts,
+        ring_label,
+    )
     from avlogs.replay.tune import TuneResult, choose_on_validation
     from avlogs.replay.views import (
         CachedViews,
@@ -70,12 +76,14 @@ __all__ = [
     "GridReplay",
     "LiveViews",
     "Move",
+    "NoNearCellError",
     "Observation",
     "OracleController",
     "PassiveController",
     "PerceptionTable",
     "RandomController",
     "ReplayConfig",
+    "StartKind",
     "StartSpec",
     "Step",
     "Stop",

@@ -6,8 +6,9 @@ frame once), and the episode ends when the belief's top probability reaches the
 threshold (a controller with ``stops_at_threshold = False``, the oracle, is asked for its
 move all the same). Otherwise the controller's move (in image steps) becomes a lattice
 move per axis, ``steps × step_px / cell_px`` with ``cell_px = f · spacing / Z`` (fx for
-x, fy for y), snapped to 1e-9 cells and rounded half away from zero
-(:func:`cells_of_move`), which the off-grid rule resolves:
+x, fy for y), snapped to 1e-12 cells (:func:`~avlogs.replay.lattice.snap_cells`) and
+rounded half away from zero (:func:`~avlogs.replay.lattice.cells_of_move`), which the
+off-grid rule resolves:
 
 - ``clamp``: a target outside the lattice is clipped to its edge; a hole goes to the
   nearest recorded cell (each counted as a clamp);

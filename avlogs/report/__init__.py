@@ -7,7 +7,8 @@ ring, what each move did, the training-data ablation, the provenance, the confus
 matrices of the offline, passive and active modes, the training
 curves, the threshold sweep, the distribution of moves and an example episode strip.
 The modules by job: :mod:`~avlogs.report.sources` reads the results,
-:mod:`~avlogs.report.tables`, :mod:`~avlogs.report.verdicts` and
+:mod:`~avlogs.report.order` puts the modes and start distributions in order beside the
+paper's numbers, :mod:`~avlogs.report.tables`, :mod:`~avlogs.report.verdicts` and
 :mod:`~avlogs.report.provenance` gather the numbers, :mod:`~avlogs.report.figures`
 draws, :mod:`~avlogs.report.page` (with :mod:`~avlogs.report.cells`,
 :mod:`~avlogs.report.sections`, :mod:`~avlogs.report.provenance_tables`) formats and
