@@ -1,9 +1,11 @@
 """The dataset contract: which of a manifest's flights regenerated identical, which within
 tolerance, and the files that record it.
 
-- ``NAME.fingerprints.npz`` beside ``NAME.yaml``: each flight's
-  :class:`~avlogs.io.fingerprint.FlightFingerprint` (arrays ``ID/exact``, ``ID/frames``,
-  ``ID/colour``, ``ID/masks``; no pickle).
+- ``NAME.fingerprints.npz`` beside ``NAME.yaml``: every flight's
+  :class:`~avlogs.io.fingerprint.FlightFingerprint`, as seven arrays (no pickle): ``ids``
+  and ``exact`` (strings, ids sorted), ``frame_counts`` and ``mask_counts`` (per flight),
+  and ``frames``, ``colour``, ``masks``: the flights' rows one after the other, in the
+  order of ``ids``.
 - ``ROOT/data_check.json`` in a data root: the contract that held for each flight
   generated there (``identical`` or ``within_tolerance`` with its ``max_abs_diff``), the
   sha256 of the file as regenerated and the manifest's sha256. A flight regenerated
@@ -25,7 +27,7 @@ import numpy as np
 
 from avlogs.errors import ConfigError
 from avlogs.io.atomic import atomic_path, write_atomic
-from avlogs.io.fingerprint import FlightFingerprint, fingerprint_flight
+from avlogs.io.fingerprint import GRID, FlightFingerprint, fingerprint_flight
 from avlogs.io.manifest import Manifest, file_sha256, resolve_entry_path
 
 __all__ = [
@@ -80,13 +82,22 @@ def save_fingerprints(
     prints: Mapping[str, FlightFingerprint], path: str | os.PathLike[str]
 ) -> Path:
     """Write ``prints`` (flight id → fingerprint) to ``path`` atomically, ids sorted."""
-    arrays: dict[str, np.ndarray[Any, Any]] = {}
-    for fid in sorted(prints):
-        fp = prints[fid]
-        arrays[f"{fid}/exact"] = np.array(fp.exact)
-        arrays[f"{fid}/frames"] = fp.frames
-        arrays[f"{fid}/colour"] = fp.colour
-        arrays[f"{fid}/masks"] = fp.masks
+    ids = sorted(prints)
+    fps = [prints[i] for i in ids]
+
+    def rows(name: str, shape: tuple[int, ...]) -> np.ndarray[Any, Any]:
+        parts = [getattr(fp, name) for fp in fps]
+        return np.concatenate(parts) if parts else np.zeros((0, *shape), np.uint8)
+
+    arrays: dict[str, np.ndarray[Any, Any]] = {
+        "ids": np.array(ids, dtype=str),
+        "exact": np.array([fp.exact for fp in fps], dtype=str),
+        "frame_counts": np.array([len(fp.frames) for fp in fps], dtype=np.int64),
+        "mask_counts": np.array([len(fp.masks) for fp in fps], dtype=np.int64),
+        "frames": rows("frames", GRID),
+        "colour": rows("colour", (3,)),
+        "masks": rows("masks", GRID),
+    }
     out = Path(path)
     with atomic_path(out, suffix=".npz") as tmp:
         np.savez_compressed(tmp, allow_pickle=False, **arrays)
@@ -102,29 +113,32 @@ def load_fingerprints(path: str | os.PathLike[str]) -> dict[str, FlightFingerpri
     p = Path(path)
     if not p.is_file():
         return {}
+    todo = "delete it and make it again with `avlogs data fingerprint --manifest MANIFEST`."
     try:
         with np.load(p, allow_pickle=False) as data:
             arrays = {k: data[k] for k in data.files}
-    except (OSError, ValueError, zipfile.BadZipFile, EOFError) as err:
-        raise ConfigError(
-            f"{p} is not a fingerprints file ({err}); delete it and make it again with"
-            " `avlogs data fingerprint MANIFEST`."
-        ) from err
-    out: dict[str, FlightFingerprint] = {}
-    for key in arrays:
-        fid, _, part = key.rpartition("/")
-        if part != "exact":
-            continue
-        try:
-            out[fid] = FlightFingerprint(
-                exact=str(arrays[key]),
-                frames=arrays[f"{fid}/frames"].astype(np.uint8),
-                colour=arrays[f"{fid}/colour"].astype(np.uint8),
-                masks=arrays[f"{fid}/masks"].astype(np.uint8),
-            )
-        except KeyError as err:
-            raise ConfigError(f"{p}: flight {fid} lacks {err}; make the file again.") from err
-    return out
+        ids = [str(i) for i in arrays["ids"]]
+        exact = [str(e) for e in arrays["exact"]]
+        counts = arrays["frame_counts"].astype(np.int64), arrays["mask_counts"].astype(np.int64)
+        frames, colour, masks = (arrays[k].astype(np.uint8) for k in ("frames", "colour", "masks"))
+    except (OSError, ValueError, KeyError, AttributeError, zipfile.BadZipFile, EOFError) as err:
+        raise ConfigError(f"{p} is not a fingerprints file ({err}); {todo}") from err
+    n = len(ids)
+    sizes_ok = len(exact) == len(counts[0]) == len(counts[1]) == n
+    rows_ok = int(counts[0].sum()) == len(frames) == len(colour)
+    if not (sizes_ok and rows_ok and int(counts[1].sum()) == len(masks)):
+        raise ConfigError(f"{p}: its arrays do not add up (a damaged file); {todo}")
+    f_at = np.concatenate([[0], np.cumsum(counts[0])])
+    m_at = np.concatenate([[0], np.cumsum(counts[1])])
+    return {
+        fid: FlightFingerprint(
+            exact=exact[k],
+            frames=frames[f_at[k] : f_at[k + 1]],
+            colour=colour[f_at[k] : f_at[k + 1]],
+            masks=masks[m_at[k] : m_at[k + 1]],
+        )
+        for k, fid in enumerate(ids)
+    }
 
 
 def load_data_check(root: str | os.PathLike[str]) -> dict[str, Any]:

@@ -112,7 +112,8 @@ def test_fingerprints_round_trip_without_pickle(tmp_path: Path):
     prints = {"b-flight": _fp(1), "a-flight": _fp(2, exact="c" * 64)}
     path = save_fingerprints(prints, tmp_path / "m.fingerprints.npz")
     with np.load(path, allow_pickle=False) as data:
-        assert sorted(data.files)[0] == "a-flight/colour"
+        assert data["ids"].tolist() == ["a-flight", "b-flight"]
+        assert len(data["frames"]) == 8 and data["frames"].dtype == np.uint8
     back = load_fingerprints(path)
     assert set(back) == set(prints)
     for k, v in prints.items():
@@ -120,6 +121,13 @@ def test_fingerprints_round_trip_without_pickle(tmp_path: Path):
         assert np.array_equal(back[k].frames, v.frames)
         assert np.array_equal(back[k].masks, v.masks)
     assert load_fingerprints(tmp_path / "none.npz") == {}
+    empty = save_fingerprints({}, tmp_path / "empty.npz")
+    assert load_fingerprints(empty) == {}
+    with np.load(path, allow_pickle=False) as data:
+        parts = {k: data[k] for k in data.files}
+    np.savez(tmp_path / "short.npz", **{**parts, "frames": parts["frames"][:-1]})
+    with pytest.raises(ConfigError, match="do not add up"):
+        load_fingerprints(tmp_path / "short.npz")
     (tmp_path / "bad.npz").write_bytes(b"not a zip")
     with pytest.raises(ConfigError, match="is not a fingerprints file"):
         load_fingerprints(tmp_path / "bad.npz")
