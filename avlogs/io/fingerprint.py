@@ -63,22 +63,32 @@ _IMAGE_TOPICS: Final = (s.TOPIC_IMAGE, s.TOPIC_GT_MASK)
 class Tolerance:
     """How far a regenerated flight's pixels may be from its fingerprint (grey levels).
 
+    Another CPU path of the rasterizer changes a few pixels on edges and shadow borders,
+    a lot in a few blocks and nothing elsewhere; a semantic change of the images (light,
+    texture, geometry) moves many blocks. So one block may move far, but few may move
+    at all, and their mean over the flight must stay near 0.
+
     Attributes:
         block_max: Largest |Δ| of one block mean, over every frame and block.
         block_mean: Largest mean |Δ| over all blocks of all frames of the flight.
+        block_share: Largest share of the flight's blocks that moved by more than
+            ``moved``.
+        moved: The |Δ| past which a block counts as moved for ``block_share``.
         colour_max: Largest |Δ| of a frame's mean B, G or R.
         mask_max: Largest |Δ| of one mask block mean (a mask is 0 or 255 a pixel).
     """
 
-    block_max: int = 4
+    block_max: int = 48
     block_mean: float = 0.25
+    block_share: float = 0.02
+    moved: int = 4
     colour_max: int = 2
-    mask_max: int = 4
+    mask_max: int = 8
 
 
-#: The dataset contract's tolerance. Another CPU path of the renderer moved block means
-#: by at most 1 (docs/sim.md); ±1 grey level on any share of pixels moves a mean by at
-#: most 1, and the rounding of the stored mean by 1 more.
+#: The dataset contract's tolerance: about three times what another CPU path of the
+#: renderer did to all 480 embedded flights (docs/sim.md: block |Δ| up to 15, mean over
+#: a flight up to 0.097, share moved by more than 4 up to 0.0069, colour 1, mask 1).
 TOLERANCE: Final = Tolerance()
 
 
@@ -236,11 +246,17 @@ def compare_fingerprints(
     grey = _absdiff(want.frames, got.frames)
     top = float(grey.max()) if grey.size else 0.0
     mean = float(grey.mean()) if grey.size else 0.0
+    share = float((grey > tolerance.moved).mean()) if grey.size else 0.0
     colour = float(_absdiff(want.colour, got.colour).max()) if want.colour.size else 0.0
     mask = float(_absdiff(want.masks, got.masks).max()) if want.masks.size else 0.0
     bounds = (
         (top, tolerance.block_max, "grey block mean |Δ|"),
         (mean, tolerance.block_mean, "mean grey block |Δ|"),
+        (
+            share,
+            tolerance.block_share,
+            f"share of grey blocks moved by more than {tolerance.moved}",
+        ),
         (colour, tolerance.colour_max, "colour mean |Δ|"),
         (mask, tolerance.mask_max, "mask block |Δ|"),
     )

@@ -82,21 +82,32 @@ def test_compare_bounds():
     want = _fp()
     same = compare_fingerprints(want, want)
     assert same.within and same.max_abs_diff == 0 and same.mean_abs_diff == 0
-    # One block off by the bound passes; one past it fails, naming the bound.
-    frames = want.frames.copy()
+
+    def with_frames(frames: np.ndarray) -> FlightFingerprint:
+        return FlightFingerprint(want.exact, frames, want.colour, want.masks)
+
+    # One block off by the bound passes (a local rasterizer difference); past it fails.
+    frames = want.frames.astype(np.int16)
     frames[0, 0, 0] += TOLERANCE.block_max
-    ok = compare_fingerprints(want, FlightFingerprint(want.exact, frames, want.colour, want.masks))
+    ok = compare_fingerprints(want, with_frames(frames.astype(np.uint8)))
     assert ok.within and ok.max_abs_diff == TOLERANCE.block_max
     frames[0, 0, 0] += 1
-    bad = compare_fingerprints(want, FlightFingerprint(want.exact, frames, want.colour, want.masks))
-    assert not bad.within and "grey block mean |Δ| 5 > 4" in bad.reason
-    # Every block off by 1: each within the max, the mean over the flight is 1 > 0.25.
-    everywhere = FlightFingerprint(want.exact, want.frames + 1, want.colour, want.masks)
-    spread = compare_fingerprints(want, everywhere)
-    assert not spread.within and "mean grey block" in spread.reason
+    bad = compare_fingerprints(want, with_frames(frames.astype(np.uint8)))
+    assert not bad.within and f"grey block mean |Δ| {TOLERANCE.block_max + 1} >" in bad.reason
+    # Every block off by 1: each within every bound but the mean over the flight.
+    spread = compare_fingerprints(want, with_frames(want.frames + 1))
+    assert not spread.within and "mean grey block |Δ| 1 > 0.25" in spread.reason
+    # 3% of blocks moved by 5 (mean 0.15, under 0.25): too many blocks moved.
+    n = want.frames.size
+    many = want.frames.reshape(-1).astype(np.int16)
+    many[: int(0.03 * n)] += TOLERANCE.moved + 1
+    moved = compare_fingerprints(
+        want, with_frames(many.reshape(want.frames.shape).astype(np.uint8))
+    )
+    assert not moved.within and "share of grey blocks moved" in moved.reason
     colour = FlightFingerprint(want.exact, want.frames, want.colour + 3, want.masks)
     assert "colour" in compare_fingerprints(want, colour).reason
-    masks = FlightFingerprint(want.exact, want.frames, want.colour, want.masks + 5)
+    masks = FlightFingerprint(want.exact, want.frames, want.colour, want.masks + 9)
     assert "mask" in compare_fingerprints(want, masks).reason
 
 

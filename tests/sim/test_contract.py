@@ -144,7 +144,7 @@ def test_a_changed_image_is_refused(
     reference: Path, tmp_path: Path, monkeypatch: pytest.MonkeyPatch
 ):
     _perturbed(monkeypatch, 12, 1.0)  # a brighter scene, poses and metadata unchanged
-    with pytest.raises(SimError, match=r"not within tolerance \(grey block mean \|Δ\| 1\d"):
+    with pytest.raises(SimError, match=r"not within tolerance \(mean grey block \|Δ\| 1\d"):
         _regenerate(reference, tmp_path)
     assert (
         not (tmp_path / CHECK_FILE).exists()
