@@ -379,6 +379,15 @@ def finished_pipeline(tmp_path_factory: pytest.TempPathFactory) -> Path:
 Base = dict[str, list[str]]
 
 
+def _copied(src: Path, dest: Path) -> str:
+    """Copy ``src`` to ``dest`` (once) and return ``dest``: for verbs that write beside
+    their input."""
+    if not dest.exists():
+        dest.parent.mkdir(parents=True, exist_ok=True)
+        shutil.copyfile(src, dest)
+    return str(dest)
+
+
 def base_invocation(verb: tuple[str, ...], inp: Inputs, work: Path, pipeline: Path | None) -> Base:
     """A small valid invocation of ``verb``: option or positional → its values.
 
@@ -398,6 +407,11 @@ def base_invocation(verb: tuple[str, ...], inp: Inputs, work: Path, pipeline: Pa
             **quiet,
         },
         ("data", "verify"): lambda: {"--manifest": [s(inp.manifest)], "--root": [s(inp.data)]},
+        ("data", "fingerprint"): lambda: {  # writes beside the manifest: a copy in work
+            "--manifest": [_copied(inp.manifest, work / "fingerprinted.yaml")],
+            "--root": [s(inp.data)],
+            **quiet,
+        },
         ("data", "sheet"): lambda: {
             "flight": [s(inp.grid)],
             "--out": [w("sheet.png")],
