@@ -92,9 +92,8 @@ def main() -> int:
         page = out / "report" / "report.html"
         if not page.is_file():
             raise SystemExit(f"error: the pipeline finished but {page} is missing")
-        print(
-            f"OK: the lock and `pip install --no-deps .` into a fresh venv; the tiny pipeline wrote {page}"
-        )
+        done = "the lock and `pip install --no-deps .` into a fresh venv"
+        print(f"OK: {done}; the tiny pipeline wrote {page}")
     finally:
         total = time.monotonic() - t0
         print("times: " + ", ".join(f"{k} {v:.0f} s" for k, v in times.items()), flush=True)
