@@ -10,7 +10,7 @@ tolerance, and the files that record it.
   generated there (``identical`` or ``within_tolerance`` with its ``max_abs_diff``), the
   sha256 of the file as regenerated and the manifest's sha256. A flight regenerated
   within tolerance is accepted again on a rerun (resume, ``avlogs data verify``) only
-  while its file still has that sha256.
+  while its file still has that sha256 (:func:`accepted_sha`).
 """
 
 from __future__ import annotations
@@ -153,13 +153,15 @@ def load_data_check(root: str | os.PathLike[str]) -> dict[str, Any]:
     return data
 
 
-def accepted_sha(check: Mapping[str, Any], flight_id: str, manifest_sha256: str) -> str | None:
-    """The sha256 a flight's file was accepted with against ``manifest_sha256``, if any."""
-    rec = check.get("entries", {}).get(flight_id)
-    if not isinstance(rec, dict) or rec.get("manifest_sha256") != manifest_sha256:
+def accepted_sha(
+    verdicts: Mapping[str, Verdict], flight_id: str, manifest_sha256: str | None
+) -> str | None:
+    """The sha256 a flight's file was accepted with against ``manifest_sha256``, if any,
+    from the verdicts :func:`recorded_verdicts` read."""
+    verdict = verdicts.get(flight_id)
+    if verdict is None or manifest_sha256 is None or verdict.manifest_sha256 != manifest_sha256:
         return None
-    sha = rec.get("sha256")
-    return sha if isinstance(sha, str) else None
+    return verdict.sha256
 
 
 def save_data_check(root: str | os.PathLike[str], verdicts: Mapping[str, Verdict]) -> Path:

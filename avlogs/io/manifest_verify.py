@@ -11,7 +11,7 @@ import os
 from dataclasses import dataclass
 from pathlib import Path
 
-from avlogs.io.contract import accepted_sha, load_data_check
+from avlogs.io.contract import accepted_sha, load_data_check, recorded_verdicts
 from avlogs.io.manifest import Manifest, file_sha256, resolve_entry_path
 from avlogs.types import FlightSource
 
@@ -55,7 +55,7 @@ def verify_manifest(
         ConfigError: An entry's path resolves outside ``root``.
     """
     base = Path(root)
-    check = load_data_check(base)
+    accepted = recorded_verdicts(load_data_check(base))
     problems: list[Problem] = []
     seen: set[str] = set()
     known = set(manifest.classes)
@@ -101,7 +101,7 @@ def verify_manifest(
             )
             continue
         actual = file_sha256(file)
-        if actual != e.sha256 and actual != accepted_sha(check, e.flight_id, e.sha256):
+        if actual != e.sha256 and actual != accepted_sha(accepted, e.flight_id, e.sha256):
             problems.append(
                 Problem(
                     e.flight_id,

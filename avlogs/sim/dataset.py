@@ -158,8 +158,9 @@ def generate_dataset(
     base.mkdir(parents=True, exist_ok=True)
     shas: dict[str, str | None] = {e.flight_id: e.sha256 for e in entries}
     prints = dict(fingerprints or {})
-    check = load_data_check(base)
-    known = recorded_verdicts(check)
+    # Every flight's record in the root, this manifest's or not (an --only run keeps the
+    # others'); the ones this run makes replace theirs.
+    recorded = recorded_verdicts(load_data_check(base))
     verdicts: dict[str, Verdict] = {}
     new_prints: dict[str, FlightFingerprint] = {}
     todo: list[tuple[ManifestEntry, str]] = []
@@ -169,14 +170,12 @@ def generate_dataset(
         have = file_sha256(file) if e.sha256 is not None and file.is_file() else None
         if have is not None and have == e.sha256:
             skipped.append(e.flight_id)
-            verdicts[e.flight_id] = Verdict(e.flight_id, "identical", have, have, 0.0)
-        elif (
-            have is not None
-            and e.sha256 is not None
-            and have == accepted_sha(check, e.flight_id, e.sha256)
-        ):
+            verdicts[e.flight_id] = recorded[e.flight_id] = Verdict(
+                e.flight_id, "identical", have, have, 0.0
+            )
+        elif have is not None and have == accepted_sha(recorded, e.flight_id, e.sha256):
             skipped.append(e.flight_id)
-            verdicts[e.flight_id] = known[e.flight_id]
+            verdicts[e.flight_id] = recorded[e.flight_id]
         else:
             todo.append((e, str(file)))
     bar = Progress(sum(e.frames for e, _ in todo), enabled=progress)
@@ -187,10 +186,10 @@ def generate_dataset(
             if got is not None:
                 new_prints[fid] = got
         elif want == sha:
-            verdicts[fid] = Verdict(fid, "identical", sha, want, 0.0)
+            verdicts[fid] = recorded[fid] = Verdict(fid, "identical", sha, want, 0.0)
         elif strict_sha:
-            verdicts[fid] = _check_content(fid, sha, want, prints.get(fid), got)
-            save_data_check(base, verdicts)  # resumable: accepted files are not redone
+            verdicts[fid] = recorded[fid] = _check_content(fid, sha, want, prints.get(fid), got)
+            save_data_check(base, recorded)  # resumable: accepted files are not redone
             return
         shas[fid] = sha
         if manifest_out is not None:
@@ -210,7 +209,7 @@ def generate_dataset(
     executor.map(_render_one, todo, on_result=done)
     bar.close()
     if verdicts:
-        save_data_check(base, {**_same_manifest(known, shas), **verdicts})
+        save_data_check(base, recorded)
     order = {e.flight_id: i for i, e in enumerate(entries)}
     generated.sort(key=order.__getitem__)
     return GenerationReport(
@@ -221,11 +220,6 @@ def generate_dataset(
         verdicts=verdicts,
         fingerprints=new_prints,
     )
-
-
-def _same_manifest(known: dict[str, Verdict], shas: dict[str, str | None]) -> dict[str, Verdict]:
-    """Recorded verdicts of this manifest's flights with an unchanged manifest sha256."""
-    return {f: v for f, v in known.items() if f in shas and shas[f] == v.manifest_sha256}
 
 
 def _check_content(

@@ -154,9 +154,13 @@ def test_data_check_records_and_accepts_only_the_recorded_bytes(tmp_path: Path):
     check = load_data_check(tmp_path)
     assert (check["flights"], check["identical"], check["within_tolerance"]) == (2, 1, 1)
     assert check["max_abs_diff"] == 1.0
-    assert accepted_sha(check, "f2", "want2") == "got2"
-    assert accepted_sha(check, "f2", "another manifest sha") is None
-    assert accepted_sha(check, "f3", "want2") is None
     assert recorded_verdicts(check) == verdicts
+    accepted = recorded_verdicts(check)
+    assert accepted_sha(accepted, "f2", "want2") == "got2"
+    assert accepted_sha(accepted, "f2", "another manifest sha") is None
+    assert accepted_sha(accepted, "f3", "want2") is None
+    # A malformed record accepts nothing.
+    check["entries"]["f2"] = {"sha256": "got2", "manifest_sha256": "want2"}
+    assert accepted_sha(recorded_verdicts(check), "f2", "want2") is None
     (tmp_path / "data_check.json").write_text("{broken")
     assert load_data_check(tmp_path)["entries"] == {}

@@ -107,6 +107,11 @@ def test_plus_minus_one_on_a_share_of_pixels_is_within_tolerance(
     assert verify_manifest(manifest, tmp_path) == []
     again = _regenerate(reference, tmp_path)
     assert again.generated == () and set(again.skipped) == set(IDS)
+    # A run over some of the flights (--only) keeps the others' records.
+    one = replace(manifest, entries=manifest.entries[:1])
+    _regenerate(reference, tmp_path, one)
+    assert json.loads((tmp_path / CHECK_FILE).read_text())["within_tolerance"] == 2
+    assert verify_manifest(manifest, tmp_path) == []
     # The acceptance holds for those bytes only: another file is a checksum problem.
     target = tmp_path / manifest.entries[0].path
     target.write_bytes(target.read_bytes() + b"\0")
