@@ -23,6 +23,7 @@ from avlogs.errors import ConfigError
 
 if TYPE_CHECKING:
     from avlogs.executor import Executor
+    from avlogs.io.contract import Verdict
 
 
 def add_parser(sub: Any) -> None:
@@ -156,7 +157,7 @@ def _simulate(args: argparse.Namespace, executor: Executor) -> int:
         kept = {e.flight_id for e in manifest.entries}
         fresh = {k: v for k, v in prints.items() if k in kept} | report.fingerprints
         save_fingerprints(fresh, fingerprints_path(out_manifest))
-    held = _contract_line(report.verdicts)
+    same, near, top = _contract(report.verdicts)
     frames = sum(e.frames for e in report.manifest.entries if e.flight_id in report.generated)
     if args.json:
         print(
@@ -168,13 +169,9 @@ def _simulate(args: argparse.Namespace, executor: Executor) -> int:
                     "seconds": report.seconds,
                     "root": str(root),
                     "manifest": None if out_manifest is None else str(out_manifest),
-                    "identical": sum(v.result == "identical" for v in report.verdicts.values()),
-                    "within_tolerance": sum(
-                        v.result == "within_tolerance" for v in report.verdicts.values()
-                    ),
-                    "max_abs_diff": max(
-                        (v.max_abs_diff for v in report.verdicts.values()), default=None
-                    ),
+                    "identical": same,
+                    "within_tolerance": near,
+                    "max_abs_diff": top,
                 }
             )
         )
@@ -183,20 +180,24 @@ def _simulate(args: argparse.Namespace, executor: Executor) -> int:
         f"simulated {len(report.generated)} flights ({frames} frames) in {report.seconds:.1f} s,"
         f" skipped {len(report.skipped)} already present; data root {root}"
         + (f", manifest {out_manifest}" if out_manifest is not None else "")
-        + held
+        + _contract_line(same, near, top)
     )
     return 0
 
 
-def _contract_line(verdicts: dict[str, Any]) -> str:
-    """``; 3 byte-identical, 2 within tolerance (max |Δ| = 1)`` ('' for no verdicts)."""
-    if not verdicts:
-        return ""
+def _contract(verdicts: dict[str, Verdict]) -> tuple[int, int, float | None]:
+    """(byte-identical, within tolerance, largest |Δ|) of a run's verdicts."""
     same = sum(v.result == "identical" for v in verdicts.values())
-    near = len(verdicts) - same
+    top = max((v.max_abs_diff for v in verdicts.values()), default=None)
+    return same, len(verdicts) - same, top
+
+
+def _contract_line(same: int, near: int, top: float | None) -> str:
+    """``; 3 byte-identical, 2 within tolerance … (max |Δ| = 1 …)`` ('' for no verdicts)."""
+    if not same and not near:
+        return ""
     if not near:
         return f"; all {same} byte-identical to the manifest"
-    top = max(v.max_abs_diff for v in verdicts.values())
     return (
         f"; {same} byte-identical, {near} within tolerance of the manifest's fingerprints"
         f" (max |Δ| = {top:g} grey levels on 16x9 block means)"
